@@ -1,0 +1,113 @@
+// A closed tour as an array of nodes plus each node's position, with 2-opt moves that reverse
+// the shorter side and a journal that undoes them (the representation Johnson & McGeoch use
+// for LK on instances of this size).
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+namespace romie::planner {
+
+class ArrayTour {
+ public:
+  explicit ArrayTour(const std::vector<int>& tour) : tour_(tour), pos_(tour.size()) {
+    for (int k = 0; k < size(); ++k) pos_[tour_[k]] = k;
+  }
+
+  int size() const { return static_cast<int>(tour_.size()); }
+  int at(int p) const { return tour_[p]; }
+  int pos(int c) const { return pos_[c]; }
+  int next(int c) const { const int p = pos_[c] + 1; return tour_[p == size() ? 0 : p]; }
+  int prev(int c) const { const int p = pos_[c]; return tour_[p == 0 ? size() - 1 : p - 1]; }
+  const std::vector<int>& nodes() const { return tour_; }
+
+  // replace edges (a, next a) and (c, next c) with (a, c) and (next a, next c)
+  void two_opt_move(int a, int c) {
+    const int b = next(a), d = next(c);
+    const int n = size();
+    const int inner = (pos_[c] - pos_[b] + n) % n + 1;
+    if (2 * inner <= n) reverse(pos_[b], pos_[c]);
+    else reverse(pos_[d], pos_[a]);
+  }
+
+  // move the block of positions [p+1, q] behind the block [q+1, r] (p < q < r): a double bridge
+  void swap_blocks(int p, int q, int r) {
+    rotate(p + 1, q + 1, r + 1);
+  }
+
+  // exchange the positions of two nodes
+  void swap_nodes(int u, int v) {
+    if (journaling_) journal_.push_back({Op::Swap, u, v, 0});
+    const int pu = pos_[u], pv = pos_[v];
+    tour_[pu] = v, pos_[v] = pu;
+    tour_[pv] = u, pos_[u] = pv;
+  }
+
+  // the journal records every change since the last clear_journal(), so undo_journal() can
+  // revert them all and undo_to() the ones after a mark
+  void clear_journal() { journal_.clear(); }
+  // searches that never revert (the metaheuristics) switch the journal off
+  void set_journaling(bool on) {
+    journaling_ = on;
+    journal_.clear();
+  }
+  void undo_journal() {
+    const bool was = journaling_;
+    journaling_ = false;
+    for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+      apply_inverse(*it);
+    }
+    journal_.clear();
+    journaling_ = was;
+  }
+  // marks the journal length, and rolls back to a mark (for tentative moves inside a search)
+  size_t mark() const { return journal_.size(); }
+  void undo_to(size_t mark) {
+    const bool was = journaling_;
+    journaling_ = false;
+    while (journal_.size() > mark) {
+      const Op op = journal_.back();
+      journal_.pop_back();
+      apply_inverse(op);
+    }
+    journaling_ = was;
+  }
+
+ private:
+  struct Op {
+    enum Kind { Reverse, Rotate, Swap } kind;
+    int a, b, c;
+  };
+
+  void apply_inverse(const Op& op) {
+    if (op.kind == Op::Reverse) reverse(op.a, op.b);
+    else if (op.kind == Op::Rotate) rotate(op.a, op.a + (op.c - op.b), op.c);
+    else swap_nodes(op.a, op.b);
+  }
+
+  // reverse the cyclic run of positions i, i+1, ..., j
+  void reverse(int i, int j) {
+    const int n = size();
+    int len = (j - i + n) % n + 1;
+    if (journaling_) journal_.push_back({Op::Reverse, i, j, 0});
+    for (int k = 0; k < len / 2; ++k) {
+      const int c1 = tour_[i], c2 = tour_[j];
+      tour_[i] = c2, pos_[c2] = i;
+      tour_[j] = c1, pos_[c1] = j;
+      if (++i == n) i = 0;
+      if (--j < 0) j = n - 1;
+    }
+  }
+  void rotate(int first, int middle, int last) {
+    if (journaling_) journal_.push_back({Op::Rotate, first, middle, last});
+    std::rotate(tour_.begin() + first, tour_.begin() + middle, tour_.begin() + last);
+    for (int k = first; k < last; ++k) pos_[tour_[k]] = k;
+  }
+
+  std::vector<int> tour_;
+  std::vector<int> pos_;
+  std::vector<Op> journal_;
+  bool journaling_ = true;
+};
+
+}  // namespace romie::planner

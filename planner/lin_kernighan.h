@@ -1,0 +1,62 @@
+// Lin-Kernighan local search (Lin & Kernighan 1973) in the variable-depth 2-opt-move form of
+// Johnson & McGeoch (1997): candidate lists, don't-look bits, first improvement, breadth at the
+// first levels; plus Or-opt segment moves, and the iterated form driven by double-bridge kicks.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "planner/array_tour.h"
+#include "planner/problem.h"
+#include "planner/solver.h"
+
+namespace romie::planner {
+
+class LinKernighan {
+ public:
+  // candidates[i]: the nodes LK may join i to, best first
+  LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates);
+
+  // improves `tour` until no node in the queue yields an improving move; returns the gain
+  double optimize(ArrayTour& tour);
+  // queue a node whose neighbourhood changed (don't-look bit off)
+  void activate(int node);
+  void activate_all(const ArrayTour& tour);
+
+ private:
+  bool improve_from(ArrayTour& tour, int t1, double* gain);
+  bool step(ArrayTour& tour, int level, int t1, int t2, double g);
+  bool or_opt_from(ArrayTour& tour, int s1, double* gain);
+  bool was_added(int a, int b) const;
+
+  const Problem& problem_;
+  const std::vector<std::vector<int>>& candidates_;
+  std::vector<std::vector<double>> candidate_cost_;  // cost of each candidate edge
+  int max_depth_ = 10;  // measured on ity_1000: deeper chains cost more time than they return
+  std::vector<int> queue_;
+  size_t head_ = 0;
+  std::vector<char> queued_;
+  std::vector<std::pair<int, int>> added_;  // edges added by the chain under construction
+  std::vector<int> touched_;
+  double best_gain_ = 0;   // the best closing gain of the chain under construction
+  size_t best_mark_ = 0;   // the tour journal's length at that point
+};
+
+struct IteratedLkOptions {
+  long kicks = 0;  // <= 0: the default budget for the problem's size
+  double time_limit_s = 1e300;
+  std::uint64_t seed = 1;
+};
+
+// iterated LK: local optimum, then repeated segment-local double-bridge kicks, each kept only if
+// LK brings the tour back no longer than before
+std::vector<int> iterated_lin_kernighan(const Problem& problem,
+                                        const std::vector<std::vector<int>>& candidates,
+                                        const std::vector<int>& initial, const IteratedLkOptions& options,
+                                        long* kicks_done);
+
+// the default kick budget for a problem of n nodes
+long default_kicks(int n);
+
+}  // namespace romie::planner

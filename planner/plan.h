@@ -1,0 +1,41 @@
+// One planning request from sites to an answer: the entry point `romie plan` and the simulator use.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/problem.h"
+#include "planner/solver.h"
+
+namespace romie::planner {
+
+struct PlanRequest {
+  ProblemSpec spec;
+  std::string solver;  // empty: the default solver
+  SolveOptions options;
+  bool lower_bound = true;  // also compute the Held-Karp bound (reused from the solver when it ran one)
+};
+
+struct PlanResult {
+  std::string solver;
+  Objective objective = Objective::Closed;
+  Metric metric = Metric::Geodesic;
+  std::string units;
+  int n = 0;
+  int start = 0;
+  int end = -1;
+  std::vector<int> order;  // site indices, start first (and the path end last)
+  double length = 0;       // in the metric (exact geodesic metres for geodesic)
+  std::optional<double> lower_bound;
+  bool proven_optimal = false;
+  long iterations = 0;
+  double time_s = 0;        // the solver's wall time
+  double bound_time_s = 0;  // extra wall time the bound took
+  std::vector<std::pair<int, int>> duplicates;
+};
+
+// throws InputError for an unknown solver or a spec that does not fit the sites
+PlanResult plan(const SiteSet& sites, const PlanRequest& request);
+
+}  // namespace romie::planner

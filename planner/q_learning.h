@@ -1,0 +1,28 @@
+// Q_LEARNING and DOUBLE_Q_LEARNING as the study describes them (its Algorithms 1 and 2): state =
+// the current site, action = the next site with visited sites masked, reward = minus the distance,
+// epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
+// step down to 0.01; Q tables start at zero. The answer is the greedy walk on the learned table(s).
+#pragma once
+
+#include "planner/solver.h"
+
+namespace romie::planner {
+
+struct QLearningParams {
+  double alpha = 0.01;
+  double gamma = 0.95;
+  double epsilon = 0.99;
+  double epsilon_decay = 0.995;
+  double epsilon_min = 0.01;
+  long episodes = 0;  // <= 0: default_episodes(n)
+};
+
+long default_episodes(int sites);
+
+// largest site count whose Q table(s) the solver will allocate
+int q_learning_max_sites();
+
+SolveResult q_learning(const Problem& problem, const SolveOptions& options, const QLearningParams& params);
+SolveResult double_q_learning(const Problem& problem, const SolveOptions& options, const QLearningParams& params);
+
+}  // namespace romie::planner

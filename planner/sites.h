@@ -1,0 +1,34 @@
+// Sampling sites as read from a file: geographic (lat/lon degrees) or planar (x/y metres).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace romie::planner {
+
+enum class CoordinateKind { Geographic, Planar };
+
+struct SiteSet {
+  std::string source;                 // file name, used in messages
+  CoordinateKind kind = CoordinateKind::Geographic;
+  std::vector<double> a;              // latitude (deg) or x (m)
+  std::vector<double> b;              // longitude (deg) or y (m)
+  std::vector<int> line;              // 1-based source line of each site (0 when unknown)
+  std::vector<std::pair<int, int>> duplicates;  // (earlier, later) sites at the same position
+
+  int size() const { return static_cast<int>(a.size()); }
+  bool geographic() const { return kind == CoordinateKind::Geographic; }
+};
+
+// Reads a CSV (header lat,lon or x,y; other columns ignored) or a GeoJSON FeatureCollection of
+// Points, chosen by extension (.json/.geojson) or by a leading '{'. Throws InputError naming the
+// file and line (or JSON field) of the first problem; requires at least 2 sites.
+SiteSet load_sites(const std::string& path);
+
+// The same parsers on in-memory text; `name` is used in messages.
+SiteSet parse_sites_csv(std::istream& in, const std::string& name);
+SiteSet parse_sites_geojson(const std::string& text, const std::string& name);
+
+}  // namespace romie::planner

@@ -1,0 +1,93 @@
+// The solver interface and the registry that finds solvers by the names users type.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/held_karp_bound.h"
+#include "planner/problem.h"
+
+namespace romie::planner {
+
+struct SolveOptions {
+  std::uint64_t seed = 1;
+  // wall-clock cap; solvers stop early when it passes (results then depend on the machine)
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  // solver-specific effort (kicks, moves, penalty rounds, episodes); <= 0 means the solver's default
+  long effort = 0;
+};
+
+// a wall-clock deadline, checked by iterative solvers
+class Deadline {
+ public:
+  explicit Deadline(double seconds)
+      : start_(std::chrono::steady_clock::now()), seconds_(seconds) {}
+  bool passed() const { return elapsed() >= seconds_; }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double seconds_;
+};
+
+// structures several solvers share, computed on first use and kept for the next solver
+class SolveContext {
+ public:
+  explicit SolveContext(const Problem& problem) : problem_(problem) {}
+  const Problem& problem() const { return problem_; }
+  // 10 nearest sites of every site (real sites only)
+  const std::vector<std::vector<int>>& nearest();
+  // 8 nearest sites of every node, plus the dummy for every site when there is one; the dummy's
+  // own list is the 8 sites farthest from the start (where an open route tends to end)
+  const std::vector<std::vector<int>>& nearest_with_dummy();
+  const CandidateGraph& candidate_graph();
+  const AscentResult& ascent();
+  // 5 alpha-nearest candidates of every node (dummy included)
+  const std::vector<std::vector<int>>& alpha_candidates();
+  bool has_ascent() const { return ascent_.has_value(); }
+
+ private:
+  const Problem& problem_;
+  std::optional<std::vector<std::vector<int>>> nearest_;
+  std::optional<std::vector<std::vector<int>>> nearest_with_dummy_;
+  std::optional<CandidateGraph> graph_;
+  std::optional<AscentResult> ascent_;
+  std::optional<std::vector<std::vector<int>>> alpha_;
+};
+
+enum class SolverFamily { FirstSolution, Metaheuristic, ReinforcementLearning, Exact, LinKernighan };
+const char* to_string(SolverFamily f);
+
+struct SolveResult {
+  std::vector<int> tour;  // a closed tour over Problem::size() nodes
+  bool proven_optimal = false;
+  long iterations = 0;    // what the solver counts as one step (kicks, moves, episodes)
+};
+
+using SolveFn = std::function<SolveResult(const Problem&, const SolveOptions&, SolveContext&)>;
+
+struct SolverInfo {
+  std::string name;                  // the study's (OR-Tools enum) name
+  std::vector<std::string> aliases;  // short names
+  SolverFamily family;
+  bool stochastic;                   // results depend on the seed
+  std::string summary;
+  SolveFn solve;
+};
+
+// every registered solver, in the study's table order, the default last
+const std::vector<SolverInfo>& solvers();
+// by name or alias, case-insensitive; nullptr if unknown
+const SolverInfo* find_solver(const std::string& name);
+// the solver used when none is named
+const SolverInfo& default_solver();
+
+}  // namespace romie::planner

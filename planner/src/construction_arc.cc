@@ -1,0 +1,156 @@
+// Arc-choosing constructions: GLOBAL_CHEAPEST_ARC (greedy edge), LOCAL_CHEAPEST_ARC and
+// FIRST_UNBOUND_MIN_VALUE (successor by successor, in node-index order).
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <numeric>
+
+#include "planner/construction.h"
+
+namespace romie::planner {
+namespace {
+
+struct DisjointSets {
+  explicit DisjointSets(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+  std::vector<int> parent;
+};
+
+// walks an undirected degree-2 edge structure from `start` into a node sequence
+std::vector<int> walk(const std::vector<std::array<int, 2>>& adj, int start) {
+  std::vector<int> seq{start};
+  int prev = -1, cur = start;
+  for (;;) {
+    const int nxt = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
+    if (nxt < 0 || nxt == start) break;
+    seq.push_back(nxt);
+    prev = cur, cur = nxt;
+  }
+  return seq;
+}
+
+}  // namespace
+
+std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& context) {
+  const int n = problem.size(), sites = problem.sites();
+  std::vector<std::array<int, 2>> adj(n, {-1, -1});
+  std::vector<int> degree(n, 0);
+  DisjointSets sets(n);
+  int edges = 0;
+  auto link = [&](int a, int b) {
+    adj[a][degree[a]++] = b;
+    adj[b][degree[b]++] = a;
+    sets.unite(a, b);
+    ++edges;
+  };
+  if (problem.fixed_a() >= 0) link(problem.fixed_a(), problem.fixed_b());
+  const int dummy = problem.has_dummy() ? sites : -1;
+  auto can_link = [&](int a, int b) {
+    return a != dummy && b != dummy && degree[a] < 2 && degree[b] < 2 && sets.find(a) != sets.find(b);
+  };
+  // candidate arcs: every pair for small fields, the 10 nearest otherwise
+  std::vector<std::pair<double, std::pair<int, int>>> arcs;
+  if (sites <= 1500) {
+    for (int i = 0; i < sites; ++i)
+      for (int j = i + 1; j < sites; ++j) arcs.push_back({problem.distance(i, j), {i, j}});
+  } else {
+    const auto& near = context.nearest();
+    for (int i = 0; i < sites; ++i)
+      for (int j : near[i])
+        if (i < j || std::find(near[j].begin(), near[j].end(), i) == near[j].end())
+          arcs.push_back({problem.distance(i, j), {std::min(i, j), std::max(i, j)}});
+  }
+  std::sort(arcs.begin(), arcs.end());
+  for (const auto& [c, e] : arcs)
+    if (can_link(e.first, e.second)) link(e.first, e.second);
+  // join what is left: repeatedly the cheapest pair of fragment ends (all pairs of ends)
+  for (;;) {
+    std::vector<int> loose;
+    for (int v = 0; v < n; ++v)
+      if (v != dummy && degree[v] < 2) loose.push_back(v);
+    double best = std::numeric_limits<double>::infinity();
+    int ba = -1, bb = -1;
+    for (size_t x = 0; x < loose.size(); ++x)
+      for (size_t y = x + 1; y < loose.size(); ++y) {
+        const int a = loose[x], b = loose[y];
+        if (!can_link(a, b)) continue;
+        const double c = problem.distance(a, b);
+        if (c < best) best = c, ba = a, bb = b;
+      }
+    if (ba < 0) break;
+    link(ba, bb);
+  }
+  // close the single remaining path
+  std::vector<int> ends;
+  for (int v = 0; v < n; ++v)
+    if (degree[v] < 2) ends.push_back(v);
+  if (ends.size() == 2) link(ends[0], ends[1]);
+  (void)edges;
+  return walk(adj, problem.start());
+}
+
+namespace {
+
+// successor-by-successor construction over the route start..terminal: nodes are taken in index
+// order; `choose` picks among the feasible successors of a node
+template <class Choose>
+std::vector<int> successor_construction(const Problem& problem, Choose choose) {
+  const RouteEnds ends = route_ends(problem);
+  const int total = problem.size() + (ends.closed ? 1 : 0);  // node ids, with the virtual terminal
+  std::vector<int> succ(total, -1), pred(total, -1);
+  // head[tail of a fragment] = its head, and back: fragments are joined tail -> head
+  std::vector<int> head_of(total), tail_of(total);
+  std::iota(head_of.begin(), head_of.end(), 0);
+  std::iota(tail_of.begin(), tail_of.end(), 0);
+  int unbound = total - 1;  // every node but the terminal needs a successor
+  std::vector<int> feasible;
+  for (int i = 0; i < total; ++i) {
+    if (i == ends.terminal) continue;
+    feasible.clear();
+    for (int j = 0; j < total; ++j) {
+      if (j == i || j == ends.start || pred[j] >= 0) continue;
+      if (j == head_of[i]) continue;  // would close a cycle
+      // the terminal only once the start's fragment holds every other node
+      if (j == ends.terminal && !(head_of[i] == ends.start && unbound == 1)) continue;
+      // nor may the start's fragment reach the terminal's early: joining i (tail of the start's
+      // fragment) to j's fragment that ends at the terminal, with nodes still outside
+      if (head_of[i] == ends.start && tail_of[j] == ends.terminal && unbound > 1) continue;
+      feasible.push_back(j);
+    }
+    const int j = choose(ends, i, feasible);
+    succ[i] = j, pred[j] = i;
+    // join the fragment ending at i with the one starting at j
+    const int h = head_of[i], t = tail_of[j];
+    tail_of[h] = t, head_of[t] = h;
+    --unbound;
+  }
+  std::vector<int> route{ends.start};
+  for (int c = ends.start; c != ends.terminal; c = succ[c]) route.push_back(succ[c]);
+  return tour_from_route(problem, ends, route);
+}
+
+}  // namespace
+
+std::vector<int> local_cheapest_arc(const Problem& problem) {
+  return successor_construction(problem, [&](const RouteEnds& ends, int i, const std::vector<int>& f) {
+    int best = f.front();
+    double best_cost = arc(problem, ends, i, best);
+    for (int j : f) {
+      const double c = arc(problem, ends, i, j);
+      if (c < best_cost) best_cost = c, best = j;
+    }
+    return best;
+  });
+}
+
+std::vector<int> first_unbound_min_value(const Problem& problem) {
+  return successor_construction(problem, [](const RouteEnds&, int, const std::vector<int>& f) {
+    return *std::min_element(f.begin(), f.end());
+  });
+}
+
+}  // namespace romie::planner

@@ -1,0 +1,252 @@
+#include "planner/held_karp_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+
+#include "planner/neighbours.h"
+
+namespace romie::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void add_edge(CandidateGraph& g, int i, int j, double c) {
+  auto& a = g.adjacency[i];
+  for (const auto& e : a)
+    if (e.first == j) return;
+  a.emplace_back(j, c);
+  g.adjacency[j].emplace_back(i, c);
+}
+
+// picks the special node: the leaf whose cheapest non-tree edge is dearest (a larger bound)
+template <class ForEachEdge>
+void close_one_tree(OneTree& t, int n, ForEachEdge for_each_edge) {
+  t.degree.assign(n, 0);
+  for (int v = 0; v < n; ++v)
+    if (t.parent[v] >= 0) ++t.degree[v], ++t.degree[t.parent[v]];
+  double best_second = -kInf;
+  for (int v = 0; v < n; ++v) {
+    if (t.degree[v] != 1) continue;
+    const int tree_nb = t.parent[v] >= 0 ? t.parent[v] : -2;
+    double second = kInf;
+    int partner = -1;
+    for_each_edge(v, [&](int j, double c) {
+      if (j == tree_nb || t.parent[j] == v) return;
+      if (c < second) second = c, partner = j;
+    });
+    if (partner >= 0 && second > best_second) best_second = second, t.special = v, t.special_partner = partner;
+  }
+  if (t.special >= 0) {
+    t.weight += best_second;
+    ++t.degree[t.special], ++t.degree[t.special_partner];
+  }
+}
+
+}  // namespace
+
+CandidateGraph build_candidate_graph(const Problem& problem) {
+  const int n = problem.sites();
+  CandidateGraph g;
+  g.adjacency.resize(problem.size());
+  const auto near = quadrant_neighbours(problem, 10, 2);
+  for (int i = 0; i < n; ++i)
+    for (int j : near[i]) add_edge(g, i, j, problem.cost(i, j));
+  const auto mst = minimum_spanning_tree(problem);
+  for (int i = 0; i < n; ++i)
+    if (mst[i] >= 0) add_edge(g, i, mst[i], problem.cost(i, mst[i]));
+  if (problem.has_dummy())
+    for (int i = 0; i < n; ++i) add_edge(g, i, n, problem.cost(i, n));
+  if (problem.fixed_a() >= 0)
+    add_edge(g, problem.fixed_a(), problem.fixed_b(), problem.cost(problem.fixed_a(), problem.fixed_b()));
+  return g;
+}
+
+OneTree one_tree(const CandidateGraph& graph, const std::vector<double>& pi) {
+  const int n = static_cast<int>(graph.adjacency.size());
+  OneTree t;
+  t.parent.assign(n, -1);
+  t.order.reserve(n);
+  std::vector<double> key(n, kInf);
+  std::vector<char> done(n, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  key[0] = 0;
+  heap.emplace(0.0, 0);
+  while (!heap.empty()) {
+    const auto [k, u] = heap.top();
+    heap.pop();
+    if (done[u] || k > key[u]) continue;
+    done[u] = 1;
+    t.order.push_back(u);
+    t.weight += u == 0 ? 0.0 : k;
+    for (const auto& [v, c] : graph.adjacency[u]) {
+      if (done[v]) continue;
+      const double w = c + pi[u] + pi[v];
+      if (w < key[v]) key[v] = w, t.parent[v] = u, heap.emplace(w, v);
+    }
+  }
+  close_one_tree(t, n, [&](int v, auto&& visit) {
+    for (const auto& [j, c] : graph.adjacency[v]) visit(j, c + pi[v] + pi[j]);
+  });
+  return t;
+}
+
+OneTree one_tree(const Problem& problem, const std::vector<double>& pi) {
+  const int n = problem.size();
+  OneTree t;
+  t.parent.assign(n, -1);
+  t.order.reserve(n);
+  std::vector<double> key(n, kInf);
+  std::vector<char> done(n, 0);
+  key[0] = 0;
+  for (int step = 0; step < n; ++step) {
+    int u = -1;
+    for (int v = 0; v < n; ++v)
+      if (!done[v] && (u < 0 || key[v] < key[u])) u = v;
+    done[u] = 1;
+    t.order.push_back(u);
+    t.weight += step == 0 ? 0.0 : key[u];
+    for (int v = 0; v < n; ++v) {
+      if (done[v]) continue;
+      const double w = problem.cost(u, v) + pi[u] + pi[v];
+      if (w < key[v]) key[v] = w, t.parent[v] = u;
+    }
+  }
+  close_one_tree(t, n, [&](int v, auto&& visit) {
+    for (int j = 0; j < n; ++j)
+      if (j != v) visit(j, problem.cost(v, j) + pi[v] + pi[j]);
+  });
+  return t;
+}
+
+AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& graph,
+                              const AscentOptions& options) {
+  const int n = problem.size();
+  AscentResult r;
+  std::vector<double> pi(n, 0.0);
+  auto value = [&](const OneTree& t) {
+    double s = t.weight;
+    for (double p : pi) s -= 2 * p;
+    return s;
+  };
+  auto is_tour = [&](const OneTree& t) {
+    for (int d : t.degree)
+      if (d != 2) return false;
+    return true;
+  };
+  OneTree t = one_tree(graph, pi);
+  double best = value(t);
+  std::vector<double> best_pi = pi;
+  bool tour = is_tour(t);
+
+  // step size relative to the mean distance from a site to its nearest candidate-graph site
+  double near_sum = 0;
+  for (int i = 0; i < problem.sites(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& e : graph.adjacency[i])
+      if (e.first < problem.sites()) nearest = std::min(nearest, problem.distance(i, e.first));
+    if (std::isfinite(nearest)) near_sum += nearest;
+  }
+  const double t0 = 0.01 * std::max(near_sum / problem.sites(), 1e-9);
+  double step = t0;
+  const int max_period = options.max_initial_period;
+  int period = std::clamp(n / 2, std::min(100, max_period), max_period);
+  bool initial = true;
+  std::vector<int> v(n), last_v(n);
+  for (int i = 0; i < n; ++i) v[i] = last_v[i] = t.degree[i] - 2;
+
+  int it = 0;
+  while (!tour && step > t0 / 1024 && period > 0 && it < options.max_iterations) {
+    for (int p = 1; p <= period && it < options.max_iterations; ++p) {
+      for (int i = 0; i < n; ++i) pi[i] += step * (7 * v[i] + 3 * last_v[i]) / 10.0;
+      last_v = v;
+      t = one_tree(graph, pi);
+      ++it;
+      for (int i = 0; i < n; ++i) v[i] = t.degree[i] - 2;
+      const double w = value(t);
+      if (is_tour(t)) {
+        tour = true;
+        best = w, best_pi = pi;
+        break;
+      }
+      if (w > best + 1e-12 * std::abs(best)) {
+        best = w, best_pi = pi;
+        if (initial) step *= 2;
+        if (p == period) period *= 2;
+      } else if (initial && p > period / 2) {
+        initial = false;
+        p = 0;
+        step = 3 * step / 4;
+      }
+    }
+    period /= 2;
+    step /= 2;
+  }
+  r.iterations = it;
+  r.pi = best_pi;
+  pi = best_pi;
+  r.tree = one_tree(problem, pi);
+  r.bound = value(r.tree);
+  r.tree_is_tour = is_tour(r.tree);
+  return r;
+}
+
+double route_lower_bound(const Problem& problem, const AscentResult& ascent) {
+  return ascent.bound + (problem.fixed_a() >= 0 ? problem.big() : 0.0);
+}
+
+std::vector<std::vector<int>> alpha_nearest(const Problem& problem, const CandidateGraph& graph,
+                                            const AscentResult& ascent, int k) {
+  const int n = problem.size();
+  const auto& pi = ascent.pi;
+  const auto& parent = ascent.tree.parent;
+  auto cpi = [&](int i, int j) { return problem.cost(i, j) + pi[i] + pi[j]; };
+  // binary lifting over the tree: up[l][v] is the 2^l-th ancestor, top[l][v] the dearest edge on the way
+  int levels = 1;
+  while ((1 << levels) < n) ++levels;
+  std::vector<int> depth(n, 0);
+  std::vector<std::vector<int>> up(levels, std::vector<int>(n));
+  std::vector<std::vector<double>> top(levels, std::vector<double>(n, -kInf));
+  for (int v : ascent.tree.order) {
+    const int p = parent[v];
+    up[0][v] = p >= 0 ? p : v;
+    top[0][v] = p >= 0 ? cpi(v, p) : -kInf;
+    depth[v] = p >= 0 ? depth[p] + 1 : 0;
+  }
+  for (int l = 1; l < levels; ++l)
+    for (int v = 0; v < n; ++v) {
+      up[l][v] = up[l - 1][up[l - 1][v]];
+      top[l][v] = std::max(top[l - 1][v], top[l - 1][up[l - 1][v]]);
+    }
+  auto path_max = [&](int a, int b) {
+    double m = -kInf;
+    if (depth[a] < depth[b]) std::swap(a, b);
+    for (int l = levels - 1; l >= 0; --l)
+      if (depth[a] - (1 << l) >= depth[b]) m = std::max(m, top[l][a]), a = up[l][a];
+    if (a == b) return m;
+    for (int l = levels - 1; l >= 0; --l)
+      if (up[l][a] != up[l][b]) m = std::max({m, top[l][a], top[l][b]}), a = up[l][a], b = up[l][b];
+    return std::max({m, top[0][a], top[0][b]});
+  };
+  std::vector<std::vector<int>> out(n);
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::pair<std::pair<double, double>, int>> scored;
+    for (const auto& [j, c] : graph.adjacency[i]) {
+      double alpha;
+      if (parent[i] == j || parent[j] == i) {
+        alpha = 0;
+      } else {
+        alpha = std::max(0.0, cpi(i, j) - path_max(i, j));
+      }
+      scored.push_back({{alpha, c}, j});
+    }
+    std::sort(scored.begin(), scored.end());
+    for (int m = 0; m < static_cast<int>(scored.size()) && m < k; ++m) out[i].push_back(scored[m].second);
+  }
+  return out;
+}
+
+}  // namespace romie::planner

@@ -1,0 +1,254 @@
+#include "planner/lin_kernighan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace romie::planner {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+}  // namespace
+
+LinKernighan::LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates)
+    : problem_(problem), candidates_(candidates), queued_(problem.size(), 0) {
+  candidate_cost_.resize(candidates.size());
+  for (size_t i = 0; i < candidates.size(); ++i)
+    for (int j : candidates[i]) candidate_cost_[i].push_back(problem.cost(static_cast<int>(i), j));
+  queue_.reserve(problem.size() * 2);
+}
+
+void LinKernighan::activate(int node) {
+  if (queued_[node]) return;
+  queued_[node] = 1;
+  queue_.push_back(node);
+}
+
+void LinKernighan::activate_all(const ArrayTour& tour) {
+  for (int k = 0; k < tour.size(); ++k) activate(tour.at(k));
+}
+
+bool LinKernighan::was_added(int a, int b) const {
+  for (const auto& e : added_)
+    if ((e.first == a && e.second == b) || (e.first == b && e.second == a)) return true;
+  return false;
+}
+
+double LinKernighan::optimize(ArrayTour& tour) {
+  double total = 0;
+  while (head_ < queue_.size()) {
+    const int t1 = queue_[head_++];
+    queued_[t1] = 0;
+    if (head_ > 4096 && head_ * 2 > queue_.size()) {  // compact the ring
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<long>(head_));
+      head_ = 0;
+    }
+    double gain = 0;
+    touched_.clear();
+    bool by_lk = false;
+    if ((by_lk = improve_from(tour, t1, &gain)) || or_opt_from(tour, t1, &gain)) {
+      total += gain;
+#ifdef ROMIE_LK_DEBUG
+      static double last = -1; const double now = problem_.tour_cost(tour.nodes());
+      if (last >= 0 && std::abs(last - gain - now) > 1e-6) fprintf(stderr, "gain mismatch %s %f: %f -> %f\n", by_lk ? "lk" : "or", gain, last, now);
+      last = now;
+#endif
+      for (int c : touched_) activate(c);
+      activate(t1);
+    }
+  }
+  queue_.clear();
+  head_ = 0;
+  return total;
+}
+
+bool LinKernighan::improve_from(ArrayTour& tour, int t1, double* gain) {
+  for (int side = 0; side < 2; ++side) {
+    const int t2 = side == 0 ? tour.next(t1) : tour.prev(t1);
+    if (problem_.is_fixed(t1, t2)) continue;
+    added_.clear();
+    best_gain_ = kEps;
+    best_mark_ = 0;
+    const size_t mark = tour.mark();
+    if (step(tour, 1, t1, t2, problem_.cost(t1, t2))) {
+      tour.undo_to(best_mark_);  // keep the chain up to its best closing point
+      *gain = best_gain_;
+      touched_.push_back(t2);
+      return true;
+    }
+    tour.undo_to(mark);
+  }
+  return false;
+}
+
+// one LK level: edge (t1,t2) is the one to break next and g the gain so far. The chain goes on
+// while the gain criterion holds, remembering its best closing point; alternatives at the first
+// levels are tried only while nothing improving has been found
+bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
+  const bool forward = tour.next(t1) == t2;
+  const int breadth = level == 1 ? 5 : level == 2 ? 3 : 1;
+  struct Alt {
+    int t3, t4;
+    double score;
+  };
+  Alt alts[8];
+  int count = 0;
+  const auto& list = candidates_[t2];
+  const auto& list_cost = candidate_cost_[t2];
+  for (size_t m = 0; m < list.size(); ++m) {
+    const int t3 = list[m];
+    if (t3 == t1 || t3 == t2) continue;
+    const double g1 = g - list_cost[m];
+    if (g1 <= kEps) continue;
+    const int t4 = forward ? tour.prev(t3) : tour.next(t3);
+    if (t4 == t2 || t4 == t1 || problem_.is_fixed(t3, t4) || was_added(t3, t4)) continue;
+    const double score = g1 + problem_.cost(t3, t4);
+    // keep the `breadth` best by score, best first
+    int k = count < breadth ? count++ : breadth;
+    if (k == breadth && score <= alts[breadth - 1].score) continue;
+    if (k == breadth) k = breadth - 1;
+    while (k > 0 && alts[k - 1].score < score) alts[k] = alts[k - 1], --k;
+    alts[k] = {t3, t4, score};
+  }
+  for (int a = 0; a < count; ++a) {
+    const Alt alt = alts[a];
+    const size_t mark = tour.mark();
+    if (forward) tour.two_opt_move(t1, alt.t4);  // t1 t2 .. t4 t3  ->  t1 t4 .. t2 t3
+    else tour.two_opt_move(alt.t3, t2);          // t3 t4 .. t2 t1  ->  t3 t2 .. t4 t1
+    added_.emplace_back(t2, alt.t3);
+    touched_.push_back(alt.t3);
+    touched_.push_back(alt.t4);
+    const double closed = alt.score - problem_.cost(alt.t4, t1);
+    if (closed > best_gain_) best_gain_ = closed, best_mark_ = tour.mark();
+    if (level < max_depth_) step(tour, level + 1, t1, alt.t4, alt.score);
+    if (best_gain_ > kEps && best_mark_ > 0) return true;
+    added_.pop_back();
+    tour.undo_to(mark);
+  }
+  return false;
+}
+
+// removes tour edges (a,b) and (c,d), where b and d lie on the same side of a and c, and adds
+// (a,c) and (b,d)
+static void make_move(ArrayTour& tour, int a, int b, int c, int d) {
+  if (tour.next(a) == b) tour.two_opt_move(a, c);
+  else tour.two_opt_move(b, d);
+}
+
+// Or-opt: move the segment of 1-3 nodes that starts at s1 (in either direction) between a
+// candidate c of one of its ends and c's tour neighbour d, reversed or not
+bool LinKernighan::or_opt_from(ArrayTour& tour, int s1, double* gain) {
+  if (tour.size() < 8) return false;
+  for (int dir = 0; dir < 2; ++dir) {
+    auto fwd = [&](int c) { return dir == 0 ? tour.next(c) : tour.prev(c); };
+    auto bwd = [&](int c) { return dir == 0 ? tour.prev(c) : tour.next(c); };
+    int seg[3] = {s1, -1, -1};
+    for (int len = 1; len <= 3; ++len) {
+      if (len > 1) seg[len - 1] = fwd(seg[len - 2]);
+      const int s2 = seg[len - 1];
+      const int p = bwd(s1), q = fwd(s2);
+      if (len > 1 && problem_.is_fixed(seg[len - 2], s2)) break;  // keep tied edges inside moves simple
+      if (problem_.is_fixed(p, s1) || problem_.is_fixed(s2, q)) continue;
+      const double g1 = problem_.cost(p, s1) + problem_.cost(s2, q) - problem_.cost(p, q);
+      if (g1 <= kEps) continue;
+      auto outside = [&](int c) {
+        if (c == p || c == q) return false;
+        for (int k = 0; k < len; ++k)
+          if (seg[k] == c) return false;
+        return true;
+      };
+      for (int end = 0; end < (len == 1 ? 1 : 2); ++end) {
+        const int e = end == 0 ? s1 : s2;
+        const int other = end == 0 ? s2 : s1;
+        for (int c : candidates_[e]) {
+          if (!outside(c)) continue;
+          for (int side = 0; side < 2; ++side) {
+            const int d = side == 0 ? fwd(c) : bwd(c);
+            if (!outside(d) || problem_.is_fixed(c, d)) continue;
+            const double delta = g1 + problem_.cost(c, d) - problem_.cost(c, e) - problem_.cost(other, d);
+            if (delta <= kEps) continue;
+            // name the pair so that D follows C in direction `dir`; x is the end that joins C
+            const int C = side == 0 ? c : d, D = side == 0 ? d : c;
+            const int x = side == 0 ? e : other;
+            make_move(tour, p, s1, C, D);   // p C .. q s2 .. s1 D
+            make_move(tour, p, C, q, s2);   // p q .. C s2 .. s1 D
+            if (x == s1 && len > 1) make_move(tour, C, s2, s1, D);  // C s1 .. s2 D
+            *gain = delta;
+            touched_.insert(touched_.end(), {p, q, c, d, s1, s2});
+            return true;
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
+long default_kicks(int n) { return std::max<long>(500, 15L * n); }
+
+std::vector<int> iterated_lin_kernighan(const Problem& problem,
+                                        const std::vector<std::vector<int>>& candidates,
+                                        const std::vector<int>& initial, const IteratedLkOptions& options,
+                                        long* kicks_done) {
+  const int n = problem.size();
+  ArrayTour tour(initial);
+  LinKernighan lk(problem, candidates);
+  lk.activate_all(tour);
+  lk.optimize(tour);
+  tour.clear_journal();
+  if (n < 8) {
+    if (kicks_done) *kicks_done = 0;
+    return tour.nodes();
+  }
+  std::mt19937_64 rng(options.seed);
+  const long budget = options.kicks > 0 ? options.kicks : default_kicks(n);
+  Deadline deadline(options.time_limit_s);
+  long k = 0;
+  for (; k < budget; ++k) {
+    if ((k & 63) == 0 && deadline.passed()) break;
+    // three cut points: either near one another in space (a random node and two short random
+    // walks over the candidates) or in the tour (segments of at most 50 nodes)
+    int p[3];
+    if (rng() & 1) {
+      const int v = static_cast<int>(rng() % static_cast<unsigned>(n));
+      int cut[3] = {v, v, v};
+      for (int c = 1; c < 3; ++c) {
+        int w = cut[c - 1];
+        const int steps = 1 + static_cast<int>(rng() % 3);
+        for (int s = 0; s < steps; ++s) {
+          const auto& cl = candidates[w];
+          if (!cl.empty()) w = cl[rng() % cl.size()];
+        }
+        cut[c] = w;
+      }
+      for (int c = 0; c < 3; ++c) p[c] = tour.pos(cut[c]);
+    } else {
+      const int span = std::min(50, (n - 2) / 2);
+      p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 2 * span - 1));
+      p[1] = p[0] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+      p[2] = p[1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+    }
+    std::sort(p, p + 3);
+    if (p[0] == p[1] || p[1] == p[2] || p[2] >= n - 1) continue;
+    bool fixed = false;
+    for (int c = 0; c < 3; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at(p[c] + 1));
+    if (fixed) continue;
+    double delta = 0;
+    const int a1 = tour.at(p[0]), a2 = tour.at(p[0] + 1), b1 = tour.at(p[1]), b2 = tour.at(p[1] + 1),
+              c1 = tour.at(p[2]), c2 = tour.at(p[2] + 1);
+    // a1 [a2..b1] [b2..c1] c2  ->  a1 [b2..c1] [a2..b1] c2
+    delta += problem.cost(a1, b2) + problem.cost(c1, a2) + problem.cost(b1, c2);
+    delta -= problem.cost(a1, a2) + problem.cost(b1, b2) + problem.cost(c1, c2);
+    tour.clear_journal();
+    tour.swap_blocks(p[0], p[1], p[2]);
+    for (int c : {a1, a2, b1, b2, c1, c2}) lk.activate(c);
+    const double gain = lk.optimize(tour);
+    if (delta - gain > 1e-7) tour.undo_journal();
+    tour.clear_journal();
+  }
+  if (kicks_done) *kicks_done = k;
+  return tour.nodes();
+}
+
+}  // namespace romie::planner

@@ -1,0 +1,93 @@
+#include "planner/neighbours.h"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace romie::planner {
+namespace {
+
+using Entry = std::pair<double, int>;  // (distance, site)
+
+// keeps the k smallest entries seen in a max-heap
+struct SmallestK {
+  explicit SmallestK(int k) : k(k) {}
+  void offer(double d, int j) {
+    if (static_cast<int>(heap.size()) < k) {
+      heap.emplace(d, j);
+    } else if (k > 0 && Entry(d, j) < heap.top()) {
+      heap.pop();
+      heap.emplace(d, j);
+    }
+  }
+  std::vector<int> sorted() {
+    std::vector<Entry> v;
+    while (!heap.empty()) v.push_back(heap.top()), heap.pop();
+    std::sort(v.begin(), v.end());
+    std::vector<int> out;
+    for (const auto& e : v) out.push_back(e.second);
+    return out;
+  }
+  int k;
+  std::priority_queue<Entry> heap;
+};
+
+}  // namespace
+
+std::vector<std::vector<int>> nearest_neighbours(const Problem& problem, int k) {
+  const int n = problem.sites();
+  k = std::min(k, n - 1);
+  std::vector<std::vector<int>> out(n);
+  for (int i = 0; i < n; ++i) {
+    SmallestK best(k);
+    for (int j = 0; j < n; ++j)
+      if (j != i) best.offer(problem.distance(i, j), j);
+    out[i] = best.sorted();
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k, int per_quadrant) {
+  const int n = problem.sites();
+  std::vector<std::vector<int>> out(n);
+  for (int i = 0; i < n; ++i) {
+    SmallestK near(std::min(k, n - 1));
+    std::vector<SmallestK> quad(4, SmallestK(per_quadrant));
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double d = problem.distance(i, j);
+      near.offer(d, j);
+      const double dx = problem.x(j) - problem.x(i), dy = problem.y(j) - problem.y(i);
+      quad[(dx >= 0 ? 0 : 1) + (dy >= 0 ? 0 : 2)].offer(d, j);
+    }
+    std::vector<int> list = near.sorted();
+    for (auto& q : quad)
+      for (int j : q.sorted())
+        if (std::find(list.begin(), list.end(), j) == list.end()) list.push_back(j);
+    out[i] = std::move(list);
+  }
+  return out;
+}
+
+std::vector<int> minimum_spanning_tree(const Problem& problem) {
+  const int n = problem.sites();
+  std::vector<int> parent(n, -1);
+  std::vector<double> key(n, std::numeric_limits<double>::infinity());
+  std::vector<char> in_tree(n, 0);
+  key[0] = 0;
+  for (int step = 0; step < n; ++step) {
+    int u = -1;
+    for (int v = 0; v < n; ++v)
+      if (!in_tree[v] && (u < 0 || key[v] < key[u])) u = v;
+    in_tree[u] = 1;
+    for (int v = 0; v < n; ++v) {
+      if (in_tree[v]) continue;
+      const double d = problem.distance(u, v);
+      if (d < key[v]) key[v] = d, parent[v] = u;
+    }
+  }
+  return parent;
+}
+
+}  // namespace romie::planner

@@ -1,0 +1,43 @@
+#include "planner/plan.h"
+
+#include <stdexcept>
+
+#include "planner/input_error.h"
+
+namespace romie::planner {
+
+PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
+  const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
+  if (!solver) throw InputError("--solver", 0, "unknown solver '" + request.solver + "' (see romie solvers)");
+  const Problem problem(sites, request.spec);
+  SolveContext context(problem);
+
+  const Deadline clock(1e300);
+  SolveResult r = solver->solve(problem, request.options, context);
+  PlanResult out;
+  out.time_s = clock.elapsed();
+  if (!is_valid_tour(problem, r.tour)) throw std::logic_error(solver->name + " returned an invalid tour");
+
+  out.solver = solver->name;
+  out.objective = problem.objective();
+  out.metric = problem.metric();
+  out.units = problem.units();
+  out.n = problem.sites();
+  out.start = problem.start();
+  out.end = problem.end();
+  out.order = problem.order_from_tour(r.tour);
+  out.length = problem.route_length(out.order);
+  out.proven_optimal = r.proven_optimal;
+  out.iterations = r.iterations;
+  out.duplicates = sites.duplicates;
+  if (out.proven_optimal) {
+    out.lower_bound = out.length;
+  } else if (request.lower_bound) {
+    const Deadline bound_clock(1e300);
+    out.lower_bound = std::min(route_lower_bound(problem, context.ascent()), out.length);
+    out.bound_time_s = bound_clock.elapsed();
+  }
+  return out;
+}
+
+}  // namespace romie::planner

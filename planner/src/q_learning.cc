@@ -1,0 +1,155 @@
+#include "planner/q_learning.h"
+
+#include <algorithm>
+#include <limits>
+#include <random>
+
+#include "planner/input_error.h"
+
+namespace romie::planner {
+namespace {
+
+// the episode's bookkeeping: which sites remain, in a swap-remove array for O(1) random picks
+struct Remaining {
+  explicit Remaining(int n) : slot(n), items(n) {}
+  void reset(int n) {
+    items.resize(n);
+    for (int v = 0; v < n; ++v) items[v] = v, slot[v] = v;
+  }
+  void remove(int v) {
+    const int k = slot[v], last = items.back();
+    items[k] = last, slot[last] = k;
+    items.pop_back();
+    slot[v] = -1;
+  }
+  bool has(int v) const { return slot[v] >= 0; }
+  std::vector<int> slot, items;
+};
+
+class Learner {
+ public:
+  Learner(const Problem& p, int tables) : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)), left_(n_) {
+    end_ = p.objective() == Objective::Path ? p.end() : -1;
+  }
+
+  // value of table t (or the sum of all tables when t < 0) for moving s -> a
+  double value(int t, int s, int a) const {
+    if (t >= 0) return q_[t][idx(s, a)];
+    double v = 0;
+    for (const auto& q : q_) v += q[idx(s, a)];
+    return v;
+  }
+  // best admissible action from s under table t; ties go to the lowest index
+  int best_action(int t, int s) const {
+    int best = -1;
+    double bv = -std::numeric_limits<double>::infinity();
+    for (int a : admissible()) {
+      const double v = value(t, s, a);
+      if (v > bv || (v == bv && a < best)) bv = v, best = a;
+    }
+    return best;
+  }
+  // the end site of a path objective is only admissible last
+  const std::vector<int>& admissible() const {
+    if (end_ >= 0 && left_.items.size() > 1 && left_.has(end_)) {
+      scratch_ = left_.items;
+      scratch_.erase(std::find(scratch_.begin(), scratch_.end(), end_));
+      return scratch_;
+    }
+    return left_.items;
+  }
+  double reward(int s, int a) const {
+    double r = -p_.distance(s, a);
+    if (p_.objective() == Objective::Closed && left_.items.size() == 1) r -= p_.distance(a, p_.start());
+    return r;
+  }
+
+  void begin() {
+    left_.reset(n_);
+    left_.remove(p_.start());
+  }
+
+  template <class Rng>
+  double run_episode(Rng& rng, double& epsilon, const QLearningParams& prm, bool twin) {
+    begin();
+    int s = p_.start();
+    double total = 0;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    while (!left_.items.empty()) {
+      const auto& acts = admissible();
+      int a;
+      if (unit(rng) < epsilon) a = acts[rng() % acts.size()];
+      else a = best_action(twin ? -1 : 0, s);
+      const double r = reward(s, a);
+      left_.remove(a);
+      total += r;
+      // bootstrap from the next state's admissible actions (none left: terminal)
+      const int t = twin ? static_cast<int>(rng() & 1) : 0;
+      double next = 0;
+      if (!left_.items.empty()) {
+        const int a_star = best_action(t, a);
+        next = value(twin ? 1 - t : 0, a, a_star);
+      }
+      float& qa = q_[t][idx(s, a)];
+      qa = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
+      if (epsilon > prm.epsilon_min) epsilon *= prm.epsilon_decay;
+      s = a;
+    }
+    return -total;
+  }
+
+  std::vector<int> greedy_route(bool twin) {
+    begin();
+    std::vector<int> route{p_.start()};
+    int s = p_.start();
+    while (!left_.items.empty()) {
+      const int a = best_action(twin ? -1 : 0, s);
+      left_.remove(a);
+      route.push_back(a);
+      s = a;
+    }
+    return route;
+  }
+
+ private:
+  size_t idx(int s, int a) const { return static_cast<size_t>(s) * n_ + a; }
+  const Problem& p_;
+  int n_;
+  int end_ = -1;
+  std::vector<std::vector<float>> q_;
+  Remaining left_;
+  mutable std::vector<int> scratch_;
+};
+
+SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
+  if (problem.sites() > q_learning_max_sites())
+    throw InputError("--solver", 0, "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
+                                        " sites (this set has " + std::to_string(problem.sites()) + ")");
+  Learner learner(problem, twin ? 2 : 1);
+  std::mt19937_64 rng(options.seed);
+  const long episodes = options.effort > 0 ? options.effort : params.episodes > 0 ? params.episodes : default_episodes(problem.sites());
+  double epsilon = params.epsilon;
+  Deadline deadline(options.time_limit_s);
+  long e = 0;
+  for (; e < episodes; ++e) {
+    if ((e & 15) == 0 && deadline.passed()) break;
+    learner.run_episode(rng, epsilon, params, twin);
+  }
+  return {problem.tour_from_order(learner.greedy_route(twin)), false, e};
+}
+
+}  // namespace
+
+long default_episodes(int sites) { return sites <= 100 ? 2000 : sites <= 500 ? 500 : 200; }
+
+int q_learning_max_sites() { return 5000; }
+
+SolveResult q_learning(const Problem& problem, const SolveOptions& options, const QLearningParams& params) {
+  return learn(problem, options, params, false);
+}
+
+SolveResult double_q_learning(const Problem& problem, const SolveOptions& options, const QLearningParams& params) {
+  return learn(problem, options, params, true);
+}
+
+}  // namespace romie::planner

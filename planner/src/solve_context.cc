@@ -1,0 +1,48 @@
+#include <algorithm>
+
+#include "planner/neighbours.h"
+#include "planner/solver.h"
+
+namespace romie::planner {
+
+const std::vector<std::vector<int>>& SolveContext::nearest() {
+  if (!nearest_) nearest_ = nearest_neighbours(problem_, 10);
+  return *nearest_;
+}
+
+const std::vector<std::vector<int>>& SolveContext::nearest_with_dummy() {
+  if (nearest_with_dummy_) return *nearest_with_dummy_;
+  const int n = problem_.sites();
+  std::vector<std::vector<int>> lists = nearest();
+  for (auto& l : lists)
+    if (l.size() > 8) l.resize(8);
+  if (problem_.has_dummy()) {
+    for (auto& l : lists) l.push_back(n);
+    std::vector<std::pair<double, int>> far;
+    for (int j = 0; j < n; ++j)
+      if (j != problem_.start()) far.emplace_back(-problem_.distance(problem_.start(), j), j);
+    std::sort(far.begin(), far.end());
+    std::vector<int> d;
+    for (size_t k = 0; k < far.size() && k < 8; ++k) d.push_back(far[k].second);
+    lists.push_back(d);
+  }
+  nearest_with_dummy_ = std::move(lists);
+  return *nearest_with_dummy_;
+}
+
+const CandidateGraph& SolveContext::candidate_graph() {
+  if (!graph_) graph_ = build_candidate_graph(problem_);
+  return *graph_;
+}
+
+const AscentResult& SolveContext::ascent() {
+  if (!ascent_) ascent_ = held_karp_ascent(problem_, candidate_graph());
+  return *ascent_;
+}
+
+const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
+  if (!alpha_) alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), 5);
+  return *alpha_;
+}
+
+}  // namespace romie::planner

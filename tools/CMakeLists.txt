@@ -1,0 +1,6 @@
+add_library(romie_tools bench_plan.cc plan_output.cc)
+target_include_directories(romie_tools PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(romie_tools PUBLIC romie::planner nlohmann_json::nlohmann_json)
+
+add_executable(romie romie.cc)
+target_link_libraries(romie PRIVATE romie_tools CLI11::CLI11)

@@ -1,0 +1,104 @@
+#include "tools/plan_output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "planner/input_error.h"
+
+namespace romie::tools {
+namespace {
+
+double round_to(double v, double step) { return std::round(v / step) * step; }
+
+std::string extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos) return "";
+  std::string e = path.substr(dot);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet& sites, std::uint64_t seed) {
+  nlohmann::json j;
+  j["solver"] = r.solver;
+  j["objective"] = planner::to_string(r.objective);
+  j["metric"] = planner::to_string(r.metric);
+  j["units"] = r.units;
+  j["n"] = r.n;
+  j["start"] = r.start;
+  if (r.end >= 0) j["end"] = r.end;
+  j["order"] = r.order;
+  j["length_m"] = round_to(r.length, 1e-3);
+  if (r.lower_bound) {
+    j["lower_bound_m"] = round_to(*r.lower_bound, 1e-3);
+    j["gap_to_bound_pct"] = round_to(100.0 * (r.length - *r.lower_bound) / std::max(*r.lower_bound, 1e-12), 1e-4);
+  } else {
+    j["lower_bound_m"] = nullptr;
+  }
+  j["proven_optimal"] = r.proven_optimal;
+  j["time_s"] = round_to(r.time_s, 1e-6);
+  j["bound_time_s"] = round_to(r.bound_time_s, 1e-6);
+  j["seed"] = seed;
+  j["iterations"] = r.iterations;
+  j["sites_file"] = sites.source;
+  nlohmann::json dups = nlohmann::json::array();
+  for (const auto& [a, b] : r.duplicates) dups.push_back({a, b});
+  j["duplicates"] = dups;
+  return j;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text, const std::string& option) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(option, 0, "cannot write " + path);
+    out << text;
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw InputError(option, 0, "cannot write " + path);
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(option, 0, "cannot write " + path);
+  }
+}
+
+void write_plan(const std::string& path, const planner::PlanResult& r, const planner::SiteSet& sites,
+                const nlohmann::json& answer) {
+  const std::string ext = extension(path);
+  std::ostringstream text;
+  text << std::setprecision(10);
+  const bool geo = sites.geographic();
+  if (ext == ".json") {
+    text << answer.dump(2) << "\n";
+  } else if (ext == ".csv") {
+    text << "seq,site," << (geo ? "lat,lon" : "x,y") << "\n";
+    std::vector<int> seq = r.order;
+    if (r.objective == planner::Objective::Closed) seq.push_back(r.order.front());
+    for (size_t k = 0; k < seq.size(); ++k) text << k << "," << seq[k] << "," << sites.a[seq[k]] << "," << sites.b[seq[k]] << "\n";
+  } else if (ext == ".geojson") {
+    if (!geo) throw InputError("--out", 0, "GeoJSON needs lat,lon sites; write .json or .csv for x,y sites");
+    nlohmann::json coords = nlohmann::json::array();
+    std::vector<int> seq = r.order;
+    if (r.objective == planner::Objective::Closed) seq.push_back(r.order.front());
+    for (int s : seq) coords.push_back({sites.b[s], sites.a[s]});
+    nlohmann::json props = answer;
+    props.erase("order");
+    nlohmann::json fc = {{"type", "FeatureCollection"},
+                         {"features", {{{"type", "Feature"},
+                                        {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+                                        {"properties", props}}}}};
+    text << fc.dump(2) << "\n";
+  } else {
+    throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
+  }
+  write_file_atomically(path, text.str(), "--out");
+}
+
+}  // namespace romie::tools

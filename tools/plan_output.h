@@ -1,0 +1,23 @@
+// Writers for `romie plan` answers: the JSON object of the CLI contract, CSV waypoints, GeoJSON.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/plan.h"
+#include "planner/sites.h"
+
+namespace romie::tools {
+
+nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet& sites, std::uint64_t seed);
+
+// writes by extension (.json, .csv, .geojson) through a temporary file renamed into place;
+// throws InputError naming --out for another extension or an unwritable place
+void write_plan(const std::string& path, const planner::PlanResult& r, const planner::SiteSet& sites,
+                const nlohmann::json& answer);
+
+// writes `text` to `path` atomically (temporary file, then rename)
+void write_file_atomically(const std::string& path, const std::string& text, const std::string& option);
+
+}  // namespace romie::tools

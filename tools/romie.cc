@@ -1,0 +1,163 @@
+// The `romie` command line: the contract scripts and CI rely on (see DESIGN.md).
+// Exit codes: 0 success; 1 the mission failed or an expectation did not hold; 2 bad input or
+// usage; 3 internal error.
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "planner/input_error.h"
+#include "planner/plan.h"
+#include "planner/sites.h"
+#include "tools/bench_plan.h"
+#include "tools/plan_output.h"
+
+namespace {
+
+using namespace romie;
+
+constexpr int kBadInput = 2;
+constexpr int kInternal = 3;
+
+struct PlanArgs {
+  std::string sites, solver, objective = "closed", metric = "geodesic", out;
+  int start = 0, end = -1;
+  double time_limit = std::numeric_limits<double>::infinity();
+  std::uint64_t seed = 1;
+  long effort = 0;
+  bool no_bound = false;
+};
+
+int run_plan(const PlanArgs& a) {
+  if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
+  const planner::SiteSet sites = planner::load_sites(a.sites);
+  for (const auto& [x, y] : sites.duplicates)
+    std::cerr << "romie plan: warning: " << a.sites << ":" << sites.line[y] << ": site " << y
+              << " repeats site " << x << " (line " << sites.line[x] << ")\n";
+  planner::PlanRequest req;
+  req.solver = a.solver;
+  req.spec.objective = planner::parse_objective(a.objective);
+  req.spec.metric = sites.geographic() ? planner::parse_metric(a.metric) : planner::Metric::Planar;
+  if (!sites.geographic() && a.metric == "deg1e5") throw InputError("--metric", 0, "deg1e5 needs lat,lon sites");
+  req.spec.start = a.start;
+  req.spec.end = a.end;
+  req.options.seed = a.seed;
+  req.options.time_limit_s = a.time_limit;
+  req.options.effort = a.effort;
+  req.lower_bound = !a.no_bound;
+  const planner::PlanResult r = planner::plan(sites, req);
+  const nlohmann::json answer = tools::plan_to_json(r, sites, a.seed);
+  if (!a.out.empty()) tools::write_plan(a.out, r, sites, answer);
+  std::cout << answer.dump() << std::endl;
+  return 0;
+}
+
+struct BenchArgs {
+  std::vector<std::string> datasets;
+  std::string solvers, objective = "closed", metric = "geodesic", markdown, reference;
+  int repeats = 3;
+  double time_limit = 10;
+  std::uint64_t seed = 1;
+};
+
+int run_bench_plan(const BenchArgs& a) {
+  tools::BenchConfig c;
+  c.datasets = a.datasets;
+  if (!a.solvers.empty()) {
+    std::string cell;
+    for (char ch : a.solvers + ",") {
+      if (ch == ',') {
+        if (!cell.empty()) c.solvers.push_back(cell);
+        cell.clear();
+      } else {
+        cell += ch;
+      }
+    }
+  }
+  c.objectives.clear();
+  if (a.objective == "both") c.objectives = {planner::Objective::Closed, planner::Objective::Open};
+  else c.objectives = {planner::parse_objective(a.objective)};
+  c.metric = planner::parse_metric(a.metric);
+  if (a.repeats < 1) throw InputError("--repeats", 0, "must be at least 1");
+  if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
+  c.repeats = a.repeats;
+  c.time_limit_s = a.time_limit;
+  c.seed = a.seed;
+  c.reference = a.reference;
+  const auto rows = tools::run_bench(c);
+  const std::string table = tools::bench_markdown(rows);
+  if (!a.markdown.empty()) tools::write_file_atomically(a.markdown, table, "--markdown");
+  std::cout << table;
+  return 0;
+}
+
+int list_solvers() {
+  for (const auto& s : planner::solvers()) {
+    std::cout << s.name;
+    for (const auto& al : s.aliases) std::cout << (&al == &s.aliases.front() ? " (" : ", ") << al;
+    if (!s.aliases.empty()) std::cout << ")";
+    std::cout << "  [" << planner::to_string(s.family) << (s.stochastic ? ", seeded" : "") << "] " << s.summary
+              << (&s == &planner::default_solver() ? "  <- default" : "") << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"romie: the ROMIE sampling-robot testbed (global path planner)"};
+  app.require_subcommand(1);
+
+  PlanArgs plan;
+  auto* p = app.add_subcommand("plan", "order the sampling sites (a travelling-salesman problem)");
+  p->add_option("SITES", plan.sites, "CSV with lat,lon (or x,y metres) header, or GeoJSON Points")->required();
+  p->add_option("--solver", plan.solver, "solver name or alias (romie solvers lists them); default ITERATED_LIN_KERNIGHAN");
+  p->add_option("--objective", plan.objective, "closed | open | path")->capture_default_str();
+  p->add_option("--start", plan.start, "start site index (0-based)")->capture_default_str();
+  p->add_option("--end", plan.end, "end site index, for --objective path");
+  p->add_option("--metric", plan.metric, "geodesic | deg1e5 (the study's Q-learning unit)")->capture_default_str();
+  p->add_option("--time-limit", plan.time_limit, "wall-clock cap in seconds for iterative solvers");
+  p->add_option("--seed", plan.seed, "random seed")->capture_default_str();
+  p->add_option("--effort", plan.effort, "solver effort: kicks, moves, penalty rounds or episodes (0: default)");
+  p->add_option("--out", plan.out, "also write the answer: .json, .csv waypoints or .geojson LineString");
+  p->add_flag("--no-bound", plan.no_bound, "skip the Held-Karp lower bound");
+
+  BenchArgs bench;
+  auto* b = app.add_subcommand("bench-plan", "benchmark solvers on site sets (prints a Markdown table)");
+  b->add_option("DATASET", bench.datasets, "site files")->required();
+  b->add_option("--solvers", bench.solvers, "comma-separated solver names (default: all)");
+  b->add_option("--objective", bench.objective, "closed | open | path | both")->capture_default_str();
+  b->add_option("--metric", bench.metric, "geodesic | deg1e5")->capture_default_str();
+  b->add_option("--repeats", bench.repeats, "runs of each seeded solver")->capture_default_str();
+  b->add_option("--time-limit", bench.time_limit, "seconds per run for iterative solvers")->capture_default_str();
+  b->add_option("--seed", bench.seed, "first seed")->capture_default_str();
+  b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
+  b->add_option("--markdown", bench.markdown, "also write the table to this file");
+
+  app.add_subcommand("solvers", "list the solvers and their aliases");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "romie: " << e.what() << "\n";
+    return kBadInput;
+  }
+  try {
+    if (*p) return run_plan(plan);
+    if (*b) return run_bench_plan(bench);
+    return list_solvers();
+  } catch (const InputError& e) {
+    std::cerr << "romie: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "romie: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}
