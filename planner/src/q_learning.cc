@@ -28,7 +28,9 @@ struct Remaining {
 
 class Learner {
  public:
-  Learner(const Problem& p, int tables) : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)), left_(n_) {
+  Learner(const Problem& p, int tables)
+      : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)),
+        argmax_(tables, std::vector<int>(n_, 0)), left_(n_) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
@@ -48,6 +50,16 @@ class Learner {
       if (v > bv || (v == bv && a < best)) bv = v, best = a;
     }
     return best;
+  }
+  // argmax over the whole row of table t at state s (ties to the lowest index), kept up to date
+  // by set(): a rescan only when the argmax entry itself drops
+  int row_argmax(int t, int s) const { return argmax_[t][s]; }
+  void set(int t, int s, int a, float v) {
+    float* row = &q_[t][idx(s, 0)];
+    row[a] = v;
+    int& best = argmax_[t][s];
+    if (v > row[best] || (v == row[best] && a < best)) best = a;
+    else if (a == best) best = static_cast<int>(std::max_element(row, row + n_) - row);
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -69,10 +81,12 @@ class Learner {
     left_.remove(p_.start());
   }
 
+  // one training episode; returns its route length (in optimisation costs) and leaves the route in `route`
   template <class Rng>
-  double run_episode(Rng& rng, double& epsilon, const QLearningParams& prm, bool twin) {
+  double run_episode(Rng& rng, double& epsilon, const QLearningParams& prm, bool twin, std::vector<int>& route) {
     begin();
     int s = p_.start();
+    route.assign(1, s);
     double total = 0;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     while (!left_.items.empty()) {
@@ -82,16 +96,18 @@ class Learner {
       else a = best_action(twin ? -1 : 0, s);
       const double r = reward(s, a);
       left_.remove(a);
+      route.push_back(a);
       total += r;
-      // bootstrap from the next state's admissible actions (none left: terminal)
+      // bootstrap as Eq. 1 of the study writes it: the max over every action of the next state's
+      // row (the mask applies to choosing actions, not to this max); none at the terminal
       const int t = twin ? static_cast<int>(rng() & 1) : 0;
       double next = 0;
       if (!left_.items.empty()) {
-        const int a_star = best_action(t, a);
+        const int a_star = row_argmax(t, a);
         next = value(twin ? 1 - t : 0, a, a_star);
       }
-      float& qa = q_[t][idx(s, a)];
-      qa = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
+      const float qa = q_[t][idx(s, a)];
+      set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)));
       if (epsilon > prm.epsilon_min) epsilon *= prm.epsilon_decay;
       s = a;
     }
@@ -117,6 +133,7 @@ class Learner {
   int n_;
   int end_ = -1;
   std::vector<std::vector<float>> q_;
+  std::vector<std::vector<int>> argmax_;  // per table and state: the row's argmax
   Remaining left_;
   mutable std::vector<int> scratch_;
 };
@@ -130,17 +147,25 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   const long episodes = options.effort > 0 ? options.effort : params.episodes > 0 ? params.episodes : default_episodes(problem.sites());
   double epsilon = params.epsilon;
   Deadline deadline(options.time_limit_s);
+  // the answer is the shortest route the agent has driven: its training episodes and, at the end,
+  // the greedy walk on what it learned (the table alone is not a Markov value: the state omits
+  // the visited set, so the final greedy walk is often not the best route seen)
+  std::vector<int> route, best;
+  double best_length = std::numeric_limits<double>::infinity();
   long e = 0;
   for (; e < episodes; ++e) {
     if ((e & 15) == 0 && deadline.passed()) break;
-    learner.run_episode(rng, epsilon, params, twin);
+    const double length = learner.run_episode(rng, epsilon, params, twin, route);
+    if (length < best_length) best_length = length, best = route;
   }
-  return {problem.tour_from_order(learner.greedy_route(twin)), false, e};
+  route = learner.greedy_route(twin);
+  if (best.empty() || problem.route_cost(route) <= problem.route_cost(best)) best = route;
+  return {problem.tour_from_order(best), false, e};
 }
 
 }  // namespace
 
-long default_episodes(int sites) { return sites <= 100 ? 2000 : sites <= 500 ? 500 : 200; }
+long default_episodes(int) { return 30000; }
 
 int q_learning_max_sites() { return 5000; }
 
