@@ -15,8 +15,8 @@ SolveResult greedy_descent(const Problem& problem, const SolveOptions& options, 
 SolveResult guided_local_search(const Problem& problem, const SolveOptions& options, SolveContext& context);
 // Kirkpatrick et al.: random neighbourhood moves, Metropolis acceptance, geometric cooling
 SolveResult simulated_annealing(const Problem& problem, const SolveOptions& options, SolveContext& context);
-// best admissible move each iteration; recently removed arcs may not be re-added and recently
-// added arcs may not be removed for a tenure, unless the move beats the best tour (aspiration)
+// best admissible move each iteration; recently removed arcs may not be re-added for a tenure,
+// unless the move beats the best tour (aspiration)
 SolveResult tabu_search(const Problem& problem, const SolveOptions& options, SolveContext& context);
 // best admissible move each iteration; a move is tabu when the tour cost it leads to is one of the
 // recently visited costs (tabu on the objective value), unless it beats the best tour

@@ -1,6 +1,16 @@
 include(GoogleTest)
 add_executable(romie_tests
+  planner/array_tour_test.cc
+  planner/held_karp_bound_test.cc
+  planner/lin_kernighan_test.cc
+  planner/problem_test.cc
   planner/sites_test.cc
+  planner/solvers_test.cc
+  tools/cli_test.cc
 )
 target_link_libraries(romie_tests PRIVATE romie::planner romie_tools GTest::gtest_main)
-gtest_discover_tests(romie_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(romie_tests PRIVATE
+  ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ROMIE_BINARY="$<TARGET_FILE:romie>")
+add_dependencies(romie_tests romie)
+gtest_discover_tests(romie_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

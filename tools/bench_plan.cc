@@ -32,6 +32,7 @@ std::vector<std::map<std::string, std::string>> read_table(const std::string& pa
   if (!in) return rows;
   std::string line;
   std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const auto header = split(line, ',');
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();

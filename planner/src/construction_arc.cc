@@ -95,8 +95,10 @@ std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& conte
 
 namespace {
 
-// successor-by-successor construction over the route start..terminal: nodes are taken in index
-// order; `choose` picks among the feasible successors of a node
+// successor-by-successor construction over the route start..terminal, as OR-Tools' constraint
+// search does it: nodes are taken in index order and `choose` picks among the successors that
+// keep the partial assignment completable (no cycle, no early arrival at the terminal), which is
+// what its no-cycle propagation leaves in the domain
 template <class Choose>
 std::vector<int> successor_construction(const Problem& problem, Choose choose) {
   const RouteEnds ends = route_ends(problem);
@@ -114,10 +116,8 @@ std::vector<int> successor_construction(const Problem& problem, Choose choose) {
     for (int j = 0; j < total; ++j) {
       if (j == i || j == ends.start || pred[j] >= 0) continue;
       if (j == head_of[i]) continue;  // would close a cycle
-      // the terminal only once the start's fragment holds every other node
-      if (j == ends.terminal && !(head_of[i] == ends.start && unbound == 1)) continue;
-      // nor may the start's fragment reach the terminal's early: joining i (tail of the start's
-      // fragment) to j's fragment that ends at the terminal, with nodes still outside
+      // any set of disjoint paths can still be chained start -> ... -> terminal, except when the
+      // start's fragment would reach the terminal while nodes remain outside it
       if (head_of[i] == ends.start && tail_of[j] == ends.terminal && unbound > 1) continue;
       feasible.push_back(j);
     }

@@ -194,31 +194,28 @@ SolveResult tabu_walk(const Problem& problem, const SolveOptions& options, Solve
 }  // namespace
 
 SolveResult tabu_search(const Problem& problem, const SolveOptions& options, SolveContext& context) {
-  const long tenure = 10 + problem.size() / 50;
-  std::unordered_map<std::uint64_t, long> forbid_until, keep_until;  // re-adding / removing
-  auto active = [](const std::unordered_map<std::uint64_t, long>& m, int a, int b, long it) {
-    auto f = m.find(edge_key(a, b));
-    return f != m.end() && f->second > it;
+  // long enough to break the cycles a best-move walk falls into (24 moves seen on ity_100);
+  // only re-adding removed arcs is tabu: also keeping added arcs drove the walk 30 % uphill
+  const long tenure = 10 + problem.size() / 5;
+  std::unordered_map<std::uint64_t, long> forbid_until;  // arc -> iteration it may come back
+  auto forbidden = [&](int a, int b, long it) {
+    auto f = forbid_until.find(edge_key(a, b));
+    return f != forbid_until.end() && f->second > it;
   };
   return tabu_walk(
       problem, options, context, 20,
       [&](const MoveEdges& e, double, long it) {
         for (int k = 0; k < e.count; ++k)
-          if (active(forbid_until, e.added[k][0], e.added[k][1], it) ||
-              active(keep_until, e.removed[k][0], e.removed[k][1], it))
-            return false;
+          if (forbidden(e.added[k][0], e.added[k][1], it)) return false;
         return true;
       },
       [&](const MoveEdges& e, double, long it) {
-        for (int k = 0; k < e.count; ++k) {
-          forbid_until[edge_key(e.removed[k][0], e.removed[k][1])] = it + tenure;
-          keep_until[edge_key(e.added[k][0], e.added[k][1])] = it + tenure;
-        }
+        for (int k = 0; k < e.count; ++k) forbid_until[edge_key(e.removed[k][0], e.removed[k][1])] = it + tenure;
       });
 }
 
 SolveResult generic_tabu_search(const Problem& problem, const SolveOptions& options, SolveContext& context) {
-  const size_t tenure = 10 + static_cast<size_t>(problem.size()) / 20;
+  const size_t tenure = 100 + static_cast<size_t>(problem.size()) / 2;
   const double tolerance = 1e-6;
   std::multiset<double> tabu;
   std::deque<double> recent;

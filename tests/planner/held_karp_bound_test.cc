@@ -1,0 +1,59 @@
+#include "planner/held_karp_bound.h"
+
+#include <gtest/gtest.h>
+
+#include "planner/plan.h"
+#include "planner/solver.h"
+#include "test_sites.h"
+
+namespace romie::planner {
+namespace {
+
+TEST(HeldKarpBound, IsTheOptimumWhenTheOneTreeIsATour) {
+  // on a circle the minimum 1-tree is the polygon itself
+  const SiteSet sites = testing::circle(30);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  const double polygon = 30 * 2 * 500.0 * std::sin(M_PI / 30);
+  EXPECT_NEAR(route_lower_bound(p, c.ascent()), polygon, 1e-6 * polygon);
+}
+
+TEST(HeldKarpBound, NeverExceedsTheOptimumAndIsClose) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const SiteSet sites = testing::random_planar(16, seed);
+    for (Objective o : {Objective::Closed, Objective::Open}) {
+      ProblemSpec spec;
+      spec.objective = o;
+      const Problem p(sites, spec);
+      SolveContext c(p);
+      PlanRequest r;
+      r.solver = "EXACT";
+      r.spec = spec;
+      const double opt = plan(sites, r).length;
+      const double lb = route_lower_bound(p, c.ascent());
+      EXPECT_LE(lb, opt * (1 + 1e-9));
+      EXPECT_GE(lb, 0.9 * opt) << "the ascent should get within 10% on 16 uniform sites";
+    }
+  }
+}
+
+TEST(AlphaNearness, CandidatesHoldMostOptimalEdges) {
+  const SiteSet sites = testing::random_planar(18, 99);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  PlanRequest r;
+  r.solver = "EXACT";
+  const auto order = plan(sites, r).order;
+  const auto& cand = c.alpha_candidates();
+  int covered = 0;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int a = order[k], b = order[(k + 1) % order.size()];
+    if (std::find(cand[a].begin(), cand[a].end(), b) != cand[a].end() ||
+        std::find(cand[b].begin(), cand[b].end(), a) != cand[b].end())
+      ++covered;
+  }
+  EXPECT_GE(covered, 17);  // of 18 optimal edges
+}
+
+}  // namespace
+}  // namespace romie::planner

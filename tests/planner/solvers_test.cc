@@ -1,0 +1,223 @@
+// Behaviour of every registered solver, checked against Held-Karp (EXACT) on small instances.
+#include <algorithm>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "planner/exact.h"
+#include "planner/input_error.h"
+#include "planner/plan.h"
+#include "planner/sites.h"
+#include "test_sites.h"
+
+namespace romie::planner {
+namespace {
+
+PlanRequest request(const std::string& solver, Objective objective, int start = 0, int end = -1) {
+  PlanRequest r;
+  r.solver = solver;
+  r.spec.objective = objective;
+  r.spec.metric = Metric::Geodesic;
+  r.spec.start = start;
+  r.spec.end = objective == Objective::Path ? end : -1;
+  return r;
+}
+
+void expect_valid(const PlanResult& r, int n, int start, int end) {
+  std::vector<int> sorted = r.order;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  EXPECT_EQ(sorted, all) << r.solver << " does not visit every site once";
+  ASSERT_FALSE(r.order.empty());
+  EXPECT_EQ(r.order.front(), start) << r.solver;
+  if (end >= 0) {
+    EXPECT_EQ(r.order.back(), end) << r.solver;
+  }
+}
+
+// the length of a site order, by brute force over all orders (n <= 9)
+double brute_force(const Problem& p) {
+  std::vector<int> inner;
+  for (int v = 0; v < p.sites(); ++v)
+    if (v != p.start() && v != p.end()) inner.push_back(v);
+  double best = 1e300;
+  do {
+    std::vector<int> order{p.start()};
+    order.insert(order.end(), inner.begin(), inner.end());
+    if (p.end() >= 0) order.push_back(p.end());
+    best = std::min(best, p.route_length(order));
+  } while (std::next_permutation(inner.begin(), inner.end()));
+  return best;
+}
+
+struct Case {
+  Objective objective;
+  int start, end;
+};
+const Case kCases[] = {{Objective::Closed, 0, -1}, {Objective::Open, 3, -1}, {Objective::Path, 2, 9}};
+
+class EverySolver : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySolver, ReturnsAValidRouteNoShorterThanTheOptimum) {
+  for (unsigned seed : {1u, 2u}) {
+    const SiteSet sites = seed == 1 ? testing::random_geographic(14, seed) : testing::random_planar(14, seed);
+    for (const Case& c : kCases) {
+      const PlanResult exact = plan(sites, request("EXACT", c.objective, c.start, c.end));
+      const PlanResult r = plan(sites, request(GetParam(), c.objective, c.start, c.end));
+      expect_valid(r, 14, c.start, c.end);
+      EXPECT_GE(r.length, exact.length * (1 - 1e-9)) << GetParam() << " beats the optimum";
+      ASSERT_TRUE(r.lower_bound.has_value());
+      EXPECT_LE(*r.lower_bound, exact.length * (1 + 1e-9)) << "bound above the optimum";
+      EXPECT_EQ(r.objective, c.objective);
+    }
+  }
+}
+
+TEST_P(EverySolver, IsDeterministicForASeed) {
+  const SiteSet sites = testing::random_planar(40, 7);
+  PlanRequest a = request(GetParam(), Objective::Open, 5);
+  a.options.seed = 42;
+  a.lower_bound = false;
+  if (GetParam() == "EXACT") return;  // 40 sites is beyond it
+  EXPECT_EQ(plan(sites, a).order, plan(sites, a).order);
+}
+
+std::vector<std::string> all_solver_names() {
+  std::vector<std::string> names;
+  for (const auto& s : solvers()) names.push_back(s.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EverySolver, ::testing::ValuesIn(all_solver_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Exact, EqualsBruteForceForEveryObjective) {
+  for (unsigned seed : {3u, 4u, 5u}) {
+    const SiteSet sites = testing::random_planar(8, seed);
+    for (const Case& c : {Case{Objective::Closed, 0, -1}, Case{Objective::Open, 4, -1}, Case{Objective::Path, 1, 6}}) {
+      ProblemSpec spec{c.objective, Metric::Planar, c.start, c.end};
+      const Problem p(sites, spec);
+      const PlanResult r = plan(sites, request("EXACT", c.objective, c.start, c.end));
+      EXPECT_NEAR(r.length, brute_force(p), 1e-9);
+      EXPECT_TRUE(r.proven_optimal);
+    }
+  }
+}
+
+TEST(Exact, RefusesWhatItCannotHold) {
+  const SiteSet sites = testing::random_planar(exact_max_sites(Objective::Closed) + 1, 1);
+  EXPECT_THROW(plan(sites, request("EXACT", Objective::Closed)), InputError);
+}
+
+TEST(DefaultSolver, FindsTheOptimumOfSmallSets) {
+  for (unsigned seed = 10; seed < 16; ++seed) {
+    const int n = 15 + static_cast<int>(seed % 6);
+    const SiteSet sites = testing::random_planar(n, seed);
+    for (const Case& c : {Case{Objective::Closed, 0, -1}, Case{Objective::Open, 1, -1}, Case{Objective::Path, 0, 7}}) {
+      const double opt = plan(sites, request("EXACT", c.objective, c.start, c.end)).length;
+      const PlanResult r = plan(sites, request("", c.objective, c.start, c.end));
+      EXPECT_EQ(r.solver, "ITERATED_LIN_KERNIGHAN");
+      EXPECT_NEAR(r.length, opt, 1e-6 * opt) << "seed " << seed << " objective " << to_string(c.objective);
+    }
+  }
+}
+
+TEST(DefaultSolver, ReachesTheReferenceOnIty100) {
+  const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_100.csv");
+  const PlanResult closed = plan(sites, request("", Objective::Closed));
+  const PlanResult open = plan(sites, request("", Objective::Open));
+  // data/ity/reference.csv, geodesic rows
+  EXPECT_LE(closed.length, 25713.048 * 1.001);
+  EXPECT_LE(open.length, 25273.181 * 1.001);
+  EXPECT_GE(closed.length, *closed.lower_bound);
+}
+
+TEST(Christofides, StaysWithinHalfAgainTheOptimum) {
+  for (unsigned seed = 20; seed < 30; ++seed) {
+    const SiteSet sites = testing::random_planar(18, seed);
+    const double opt = plan(sites, request("EXACT", Objective::Closed)).length;
+    EXPECT_LE(plan(sites, request("CHRISTOFIDES", Objective::Closed)).length, 1.5 * opt);
+  }
+}
+
+TEST(Insertion, CachedAndExhaustiveCheapestInsertionAgree) {
+  for (unsigned seed : {31u, 32u}) {
+    const SiteSet sites = testing::random_planar(80, seed);
+    for (const Case& c : {Case{Objective::Closed, 0, -1}, Case{Objective::Open, 3, -1}}) {
+      const double a = plan(sites, request("PARALLEL_CHEAPEST_INSERTION", c.objective, c.start)).length;
+      const double b = plan(sites, request("BEST_INSERTION", c.objective, c.start)).length;
+      EXPECT_NEAR(a, b, 1e-9 * a);
+    }
+  }
+}
+
+TEST(Insertion, BestInsertionRefusesHugeSets) {
+  const SiteSet sites = testing::random_planar(2001, 1);
+  EXPECT_THROW(plan(sites, request("BEST_INSERTION", Objective::Closed)), InputError);
+}
+
+TEST(GreedyDescent, EndsAtA2OptLocalOptimum) {
+  const SiteSet sites = testing::random_planar(60, 40);
+  PlanRequest r = request("GREEDY_DESCENT", Objective::Closed);
+  r.spec.metric = Metric::Planar;
+  const PlanResult gd = plan(sites, r);
+  const Problem p(sites, r.spec);
+  const auto& o = gd.order;
+  const int n = static_cast<int>(o.size());
+  // the descent only tries candidate neighbours, so check 2-opt moves among the 8 nearest
+  int improving = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      const int a = o[i], b = o[(i + 1) % n], c = o[j], d = o[(j + 1) % n];
+      if (a == d) continue;
+      if (p.distance(a, c) + p.distance(b, d) < p.distance(a, b) + p.distance(c, d) - 1e-6) ++improving;
+    }
+  // a few long-range 2-opt moves may exist outside candidate lists, never many
+  EXPECT_LE(improving, 3);
+  EXPECT_LT(gd.length, plan(sites, request("PATH_CHEAPEST_ARC", Objective::Closed)).length);
+}
+
+TEST(Metaheuristics, ImproveOnTheirFirstSolution) {
+  const SiteSet sites = testing::random_planar(120, 50);
+  const double pca = plan(sites, request("PATH_CHEAPEST_ARC", Objective::Closed)).length;
+  const double gd = plan(sites, request("GREEDY_DESCENT", Objective::Closed)).length;
+  for (const char* name : {"GUIDED_LOCAL_SEARCH", "SIMULATED_ANNEALING", "TABU_SEARCH", "GENERIC_TABU_SEARCH"})
+    EXPECT_LT(plan(sites, request(name, Objective::Closed)).length, pca) << name;
+  // guided local search starts from the greedy descent's local optimum and keeps its best tour
+  EXPECT_LT(plan(sites, request("GUIDED_LOCAL_SEARCH", Objective::Closed)).length, gd);
+}
+
+TEST(Metaheuristics, TabuWalksOnlyGetBetterWithMoreIterations) {
+  // a longer walk is the same walk continued, and the answer is the best tour seen
+  const SiteSet sites = testing::random_planar(100, 51);
+  for (const char* name : {"TABU_SEARCH", "GENERIC_TABU_SEARCH"}) {
+    PlanRequest shorter = request(name, Objective::Open, 2), longer = shorter;
+    shorter.options.effort = 100;
+    longer.options.effort = 1500;
+    EXPECT_LE(plan(sites, longer).length, plan(sites, shorter).length + 1e-9) << name;
+  }
+}
+
+TEST(QLearning, ReproducesTheStudyOnIty20) {
+  // the study reports 11096.2 (deg1e5 units, open path from site 0) for both methods on ity_20
+  const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");
+  for (const char* name : {"Q_LEARNING", "DOUBLE_Q_LEARNING"}) {
+    PlanRequest r = request(name, Objective::Open);
+    r.spec.metric = Metric::Deg1e5;
+    const PlanResult res = plan(sites, r);
+    EXPECT_EQ(res.units, "deg1e5");
+    EXPECT_NEAR(res.length, 11096.2, 0.03 * 11096.2) << name;
+  }
+}
+
+TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
+  EXPECT_EQ(find_solver("gls")->name, "GUIDED_LOCAL_SEARCH");
+  EXPECT_EQ(find_solver("path-cheapest-arc")->name, "PATH_CHEAPEST_ARC");
+  EXPECT_EQ(find_solver("DQL")->name, "DOUBLE_Q_LEARNING");
+  EXPECT_EQ(find_solver("nope"), nullptr);
+  EXPECT_THROW(plan(testing::random_planar(5, 1), request("nope", Objective::Closed)), InputError);
+}
+
+}  // namespace
+}  // namespace romie::planner

@@ -1,0 +1,47 @@
+// Small site sets built inline for the planner tests.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "planner/sites.h"
+
+namespace romie::planner::testing {
+
+// n planar sites uniform in a square of `side` metres, from a seed
+inline SiteSet random_planar(int n, unsigned seed, double side = 1000.0) {
+  SiteSet s;
+  s.source = "random_" + std::to_string(n) + "_" + std::to_string(seed);
+  s.kind = CoordinateKind::Planar;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, side);
+  for (int i = 0; i < n; ++i) s.a.push_back(u(rng)), s.b.push_back(u(rng)), s.line.push_back(i + 2);
+  return s;
+}
+
+// n geographic sites scattered within about `radius_deg` of a point near the Ity mine
+inline SiteSet random_geographic(int n, unsigned seed, double radius_deg = 0.02) {
+  SiteSet s;
+  s.source = "geo_" + std::to_string(n) + "_" + std::to_string(seed);
+  s.kind = CoordinateKind::Geographic;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-radius_deg, radius_deg);
+  for (int i = 0; i < n; ++i) s.a.push_back(6.87 + u(rng)), s.b.push_back(-8.10 + u(rng)), s.line.push_back(i + 2);
+  return s;
+}
+
+// n sites evenly on a circle: the optimal closed tour is the polygon
+inline SiteSet circle(int n, double radius = 500.0) {
+  SiteSet s;
+  s.source = "circle";
+  s.kind = CoordinateKind::Planar;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * ((i * 7) % n) / n;  // shuffled order around the circle
+    s.a.push_back(radius * std::cos(t)), s.b.push_back(radius * std::sin(t)), s.line.push_back(i + 2);
+  }
+  return s;
+}
+
+}  // namespace romie::planner::testing

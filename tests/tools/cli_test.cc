@@ -1,0 +1,146 @@
+// The command-line contract of DESIGN.md: JSON fields, output files and exit codes.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result romie(const std::string& args) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "/romie_out.txt", err = dir + "/romie_err.txt";
+  const std::string cmd = std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kIty20 = std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv";
+
+TEST(CliPlan, PrintsTheContractFields) {
+  const Result r = romie("plan " + kIty20);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"solver", "objective", "metric", "n", "order", "length_m", "lower_bound_m", "time_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["n"], 20);
+  EXPECT_EQ(j["order"].size(), 20u);
+  EXPECT_EQ(j["order"][0], 0);
+  EXPECT_EQ(j["objective"], "closed");
+  EXPECT_EQ(j["solver"], "ITERATED_LIN_KERNIGHAN");
+  // the optimum of ity_20 (data/ity/reference.csv, geodesic)
+  EXPECT_NEAR(j["length_m"].get<double>(), 13315.048, 0.01);
+  EXPECT_LE(j["lower_bound_m"].get<double>(), j["length_m"].get<double>());
+}
+
+TEST(CliPlan, HonoursObjectiveStartEndAndSolver) {
+  const Result r = romie("plan " + kIty20 + " --solver SAVINGS --objective path --start 4 --end 11");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["solver"], "SAVINGS");
+  EXPECT_EQ(j["order"].front(), 4);
+  EXPECT_EQ(j["order"].back(), 11);
+  EXPECT_EQ(j["end"], 11);
+}
+
+TEST(CliPlan, WritesJsonCsvAndGeoJson) {
+  const std::string dir = ::testing::TempDir();
+  for (const std::string ext : {".json", ".csv", ".geojson"}) {
+    const std::string path = dir + "/plan_out" + ext;
+    std::remove(path.c_str());
+    const Result r = romie("plan " + kIty20 + " --objective open --out " + path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string text = slurp(path);
+    ASSERT_FALSE(text.empty()) << ext;
+    if (ext == ".csv") {
+      EXPECT_EQ(text.rfind("seq,site,lat,lon\n0,0,", 0), 0u);
+      EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 21);  // header + 20 sites, open: no return
+    } else if (ext == ".geojson") {
+      const auto j = nlohmann::json::parse(text);
+      EXPECT_EQ(j["features"][0]["geometry"]["type"], "LineString");
+      EXPECT_EQ(j["features"][0]["geometry"]["coordinates"].size(), 20u);
+    } else {
+      EXPECT_EQ(nlohmann::json::parse(text)["order"].size(), 20u);
+    }
+  }
+}
+
+TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
+  const std::string nan_file = write_temp("nan.csv", "lat,lon\n6.8,-8.1\nNaN,-8.2\n");
+  struct Bad {
+    std::string args, message;
+  } cases[] = {
+      {"plan /no/such/file.csv", "/no/such/file.csv: cannot open file"},
+      {"plan " + write_temp("empty.csv", ""), "file is empty"},
+      {"plan " + write_temp("noheader.csv", "6.8,-8.1\n6.9,-8.2\n"), ":1: header must name"},
+      {"plan " + nan_file, nan_file + ":3: field 'lat' is not finite"},
+      {"plan " + write_temp("lat.csv", "lat,lon\n6.8,-8.1\n96,-8.2\n"), ":3: lat 96"},
+      {"plan " + write_temp("one.csv", "lat,lon\n6.8,-8.1\n"), "needs at least 2 sites"},
+      {"plan " + kIty20 + " --solver NOPE", "--solver: unknown solver 'NOPE'"},
+      {"plan " + kIty20 + " --start 20", "--start: site 20 is out of range 0..19"},
+      {"plan " + kIty20 + " --objective path --end 99", "--end: objective path needs --end in 0..19"},
+      {"plan " + kIty20 + " --objective loop", "--objective: unknown objective 'loop'"},
+      {"plan " + kIty20 + " --out plan.txt", "--out: unknown output type"},
+      {"plan " + kIty20 + " --time-limit 0", "--time-limit: must be a positive"},
+      {"plan", "SITES is required"},
+      {"fly", "subcommand"},
+  };
+  for (const auto& c : cases) {
+    const Result r = romie(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}
+
+TEST(CliPlan, DuplicatesAreAllowedButReported) {
+  const std::string path = write_temp("dups.csv", "x,y\n0,0\n100,0\n0,0\n100,100\n");
+  const Result r = romie("plan " + path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find(":4: site 2 repeats site 0"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["duplicates"].size(), 1u);
+}
+
+TEST(CliBenchPlan, PrintsOneRowPerSolverWithGaps) {
+  const Result r = romie("bench-plan " + kIty20 + " --solvers PCA,EXACT,ILK --objective both --repeats 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // header, separator, 3 solvers x 2 objectives
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 8);
+  EXPECT_NE(r.out.find("| ity_20 | 20 | closed | geodesic | EXACT | 1 | 13315.0 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| ity_20 | 20 | open | geodesic | ITERATED_LIN_KERNIGHAN | 2 | 12226.5 |"), std::string::npos) << r.out;
+}
+
+TEST(CliSolvers, ListsEveryStudyName) {
+  const Result r = romie("solvers");
+  ASSERT_EQ(r.code, 0);
+  for (const char* name : {"PATH_CHEAPEST_ARC", "PATH_MOST_CONSTRAINED_ARC", "LOCAL_CHEAPEST_INSERTION", "GLOBAL_CHEAPEST_ARC",
+                           "LOCAL_CHEAPEST_ARC", "FIRST_UNBOUND_MIN_VALUE", "SAVINGS", "CHRISTOFIDES",
+                           "PARALLEL_CHEAPEST_INSERTION", "SWEEP", "BEST_INSERTION", "GREEDY_DESCENT", "GUIDED_LOCAL_SEARCH",
+                           "SIMULATED_ANNEALING", "TABU_SEARCH", "GENERIC_TABU_SEARCH", "Q_LEARNING", "DOUBLE_Q_LEARNING", "EXACT"})
+    EXPECT_NE(r.out.find(std::string(name) + " "), std::string::npos) << name;
+}
+
+}  // namespace
