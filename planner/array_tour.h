@@ -30,6 +30,20 @@ class ArrayTour {
     else reverse(pos_[d], pos_[a]);
   }
 
+  // reverse the cyclic run of nodes from `first` forward to `last`, exactly that run
+  void reverse_run(int first, int last) { reverse(pos_[first], pos_[last]); }
+
+  // swap two adjacent runs: the run first..mid (forward) and the run after it up to last
+  void swap_runs(int first, int mid, int last) {
+    const int after = next(mid);
+    reverse(pos_[first], pos_[last]);  // rev(Y) rev(X)
+    const int n = size();
+    const int len_y = (pos_[after] - pos_[last] + n) % n + 1;  // after now ends rev(Y)
+    const int start = pos_[last];
+    reverse(start, (start + len_y - 1) % n);
+    reverse((start + len_y) % n, pos_[first]);
+  }
+
   // move the block of positions [p+1, q] behind the block [q+1, r] (p < q < r): a double bridge
   void swap_blocks(int p, int q, int r) {
     rotate(p + 1, q + 1, r + 1);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace romie::planner {
 namespace {
@@ -46,14 +45,8 @@ double LinKernighan::optimize(ArrayTour& tour) {
     }
     double gain = 0;
     touched_.clear();
-    bool by_lk = false;
-    if ((by_lk = improve_from(tour, t1, &gain)) || or_opt_from(tour, t1, &gain)) {
+    if (improve_from(tour, t1, &gain) || or3_from(tour, t1, &gain) || or_opt_from(tour, t1, &gain)) {
       total += gain;
-#ifdef ROMIE_LK_DEBUG
-      static double last = -1; const double now = problem_.tour_cost(tour.nodes());
-      if (last >= 0 && std::abs(last - gain - now) > 1e-6) fprintf(stderr, "gain mismatch %s %f: %f -> %f\n", by_lk ? "lk" : "or", gain, last, now);
-      last = now;
-#endif
       for (int c : touched_) activate(c);
       activate(t1);
     }
@@ -129,6 +122,58 @@ bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
   return false;
 }
 
+// the sequential 3-opt moves a chain of 2-opt moves cannot reach: x2 = (t3, t4) is broken on the
+// side that would close a subtour, and x3 = (t5, t6) with t5 between t2 and t3 repairs it
+// (Lin & Kernighan's alternate step). t6 after t5 swaps the two segments; t6 before t5
+// reverses both
+bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
+  const int n = tour.size();
+  if (n < 8) return false;
+  for (int side = 0; side < 2; ++side) {
+    const bool fw = side == 0;
+    auto succ = [&](int c) { return fw ? tour.next(c) : tour.prev(c); };
+    auto pred = [&](int c) { return fw ? tour.prev(c) : tour.next(c); };
+    // steps from a to b along the direction
+    auto ahead = [&](int a, int b) { return fw ? (tour.pos(b) - tour.pos(a) + n) % n : (tour.pos(a) - tour.pos(b) + n) % n; };
+    const int t2 = succ(t1);
+    if (problem_.is_fixed(t1, t2)) continue;
+    const double g0 = problem_.cost(t1, t2);
+    const auto& l2 = candidates_[t2];
+    for (size_t m = 0; m < l2.size(); ++m) {
+      const int t3 = l2[m];
+      const double g1 = g0 - candidate_cost_[t2][m];
+      if (g1 <= kEps || t3 == t1 || t3 == t2 || t3 == succ(t2)) continue;
+      const int t4 = succ(t3);
+      if (t4 == t1 || problem_.is_fixed(t3, t4)) continue;
+      const double g2 = g1 + problem_.cost(t3, t4);
+      const int span = ahead(t2, t3);
+      const auto& l4 = candidates_[t4];
+      for (size_t q = 0; q < l4.size(); ++q) {
+        const int t5 = l4[q];
+        const double g3 = g2 - candidate_cost_[t4][q];
+        if (g3 <= kEps || ahead(t2, t5) > span) continue;  // t5 must lie on t2 .. t3
+        for (int v = 0; v < 2; ++v) {
+          const int t6 = v == 0 ? succ(t5) : pred(t5);
+          if ((v == 0 && t5 == t3) || (v == 1 && t5 == t2) || problem_.is_fixed(t5, t6)) continue;
+          const double g = g3 + problem_.cost(t5, t6) - problem_.cost(t6, t1);
+          if (g <= kEps) continue;
+          if (v == 0) {  // t1 [t2..t5][t6..t3] t4 -> t1 [t6..t3][t2..t5] t4
+            if (fw) tour.swap_runs(t2, t5, t3);
+            else tour.swap_runs(t3, t6, t2);
+          } else {       // t1 [t2..t6][t5..t3] t4 -> t1 [t6..t2][t3..t5] t4
+            if (fw) tour.reverse_run(t2, t6), tour.reverse_run(t5, t3);
+            else tour.reverse_run(t6, t2), tour.reverse_run(t3, t5);
+          }
+          *gain = g;
+          touched_.insert(touched_.end(), {t2, t3, t4, t5, t6});
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 // removes tour edges (a,b) and (c,d), where b and d lie on the same side of a and c, and adds
 // (a,c) and (b,d)
 static void make_move(ArrayTour& tour, int a, int b, int c, int d) {
@@ -185,7 +230,7 @@ bool LinKernighan::or_opt_from(ArrayTour& tour, int s1, double* gain) {
   return false;
 }
 
-long default_kicks(int n) { return std::max<long>(500, 15L * n); }
+long default_kicks(int n) { return std::max<long>(3000, 15L * n); }
 
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,

@@ -19,6 +19,18 @@ TEST(ArrayTour, TwoOptMoveReplacesTwoEdges) {
   }
 }
 
+TEST(ArrayTour, SwapRunsAndReverseRunWorkAcrossTheArrayEnd) {
+  ArrayTour t({0, 1, 2, 3, 4, 5, 6, 7});
+  t.swap_runs(6, 7, 2);  // runs 6 7 | 0 1 2 (wrapping) -> 0 1 2 6 7
+  std::vector<int> order;
+  for (int c = 5, k = 0; k < 8; ++k, c = t.next(c)) order.push_back(c);
+  EXPECT_EQ(order, (std::vector<int>{5, 0, 1, 2, 6, 7, 3, 4}));
+  t.reverse_run(6, 3);  // 6 7 3 -> 3 7 6
+  order.clear();
+  for (int c = 5, k = 0; k < 8; ++k, c = t.next(c)) order.push_back(c);
+  EXPECT_EQ(order, (std::vector<int>{5, 0, 1, 2, 3, 7, 6, 4}));
+}
+
 TEST(ArrayTour, JournalUndoesEverything) {
   const std::vector<int> start{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   ArrayTour t(start);

@@ -25,15 +25,17 @@ std::string slurp(const std::string& path) {
 }
 
 Result romie(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "/romie_out.txt", err = dir + "/romie_err.txt";
+  // ctest runs tests in parallel processes: name the capture files after this test
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string stem = ::testing::TempDir() + "/romie_" + info->test_suite_name() + "_" + info->name();
+  const std::string out = stem + ".out", err = stem + ".err";
   const std::string cmd = std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = ::testing::TempDir() + "/cli_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -69,7 +71,7 @@ TEST(CliPlan, HonoursObjectiveStartEndAndSolver) {
 TEST(CliPlan, WritesJsonCsvAndGeoJson) {
   const std::string dir = ::testing::TempDir();
   for (const std::string ext : {".json", ".csv", ".geojson"}) {
-    const std::string path = dir + "/plan_out" + ext;
+    const std::string path = dir + "/cli_plan_out" + ext;
     std::remove(path.c_str());
     const Result r = romie("plan " + kIty20 + " --objective open --out " + path);
     ASSERT_EQ(r.code, 0) << r.err;
