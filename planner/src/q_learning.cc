@@ -30,7 +30,7 @@ class Learner {
  public:
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)),
-        argmax_(tables, std::vector<int>(n_, 0)), left_(n_) {
+        argmax_(tables, std::vector<int>(n_, 0)), left_(n_), blocked_(n_, 0.0f) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
@@ -41,15 +41,32 @@ class Learner {
     for (const auto& q : q_) v += q[idx(s, a)];
     return v;
   }
-  // best admissible action from s under table t; ties go to the lowest index
+  // best admissible action from s under table t (the sum of both tables when t < 0); ties go to
+  // the lowest index. Scans the whole row against a 0/-inf mask so the compiler can vectorise it.
   int best_action(int t, int s) const {
-    int best = -1;
-    double bv = -std::numeric_limits<double>::infinity();
-    for (int a : admissible()) {
-      const double v = value(t, s, a);
-      if (v > bv || (v == bv && a < best)) bv = v, best = a;
+    const float* mask = blocked_.data();
+    float m = -std::numeric_limits<float>::infinity();
+    if (t >= 0 || q_.size() == 1) {
+      const float* row = &q_[t >= 0 ? t : 0][idx(s, 0)];
+#pragma omp simd reduction(max : m)
+      for (int a = 0; a < n_; ++a) m = std::max(m, row[a] + mask[a]);
+      for (int a = 0; a < n_; ++a)
+        if (row[a] + mask[a] == m) return a;
+    } else {
+      const float* ra = &q_[0][idx(s, 0)];
+      const float* rb = &q_[1][idx(s, 0)];
+#pragma omp simd reduction(max : m)
+      for (int a = 0; a < n_; ++a) m = std::max(m, ra[a] + rb[a] + mask[a]);
+      for (int a = 0; a < n_; ++a)
+        if (ra[a] + rb[a] + mask[a] == m) return a;
     }
-    return best;
+    return -1;
+  }
+  // marks a site visited; the path end stays masked until it is the only site left
+  void take(int v) {
+    left_.remove(v);
+    blocked_[v] = -std::numeric_limits<float>::infinity();
+    if (end_ >= 0) blocked_[end_] = left_.items.size() == 1 && left_.has(end_) ? 0.0f : -std::numeric_limits<float>::infinity();
   }
   // argmax over the whole row of table t at state s (ties to the lowest index), kept up to date
   // by set(): a rescan only when the argmax entry itself drops
@@ -78,7 +95,8 @@ class Learner {
 
   void begin() {
     left_.reset(n_);
-    left_.remove(p_.start());
+    std::fill(blocked_.begin(), blocked_.end(), 0.0f);
+    take(p_.start());
   }
 
   // one training episode; returns its route length (in optimisation costs) and leaves the route in `route`
@@ -95,7 +113,7 @@ class Learner {
       if (unit(rng) < epsilon) a = acts[rng() % acts.size()];
       else a = best_action(twin ? -1 : 0, s);
       const double r = reward(s, a);
-      left_.remove(a);
+      take(a);
       route.push_back(a);
       total += r;
       // bootstrap as Eq. 1 of the study writes it: the max over every action of the next state's
@@ -120,7 +138,7 @@ class Learner {
     int s = p_.start();
     while (!left_.items.empty()) {
       const int a = best_action(twin ? -1 : 0, s);
-      left_.remove(a);
+      take(a);
       route.push_back(a);
       s = a;
     }
@@ -136,6 +154,7 @@ class Learner {
   std::vector<std::vector<int>> argmax_;  // per table and state: the row's argmax
   Remaining left_;
   mutable std::vector<int> scratch_;
+  std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
 };
 
 SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
