@@ -3,7 +3,6 @@ project(romie LANGUAGES CXX VERSION 0.1.0)
 
 # One configure for everything; optional parts behind ROMIE_ options.
 option(ROMIE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(ROMIE_BUILD_BENCH "Build the Google Benchmark drivers" ON)
 option(ROMIE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(ROMIE_WERROR "Treat warnings as errors" OFF)
 

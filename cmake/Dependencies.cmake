@@ -1,5 +1,4 @@
 # Every external dependency is found here, once, and exposed as an imported target.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -18,7 +17,4 @@ add_library(LEMON::lemon ALIAS romie_dep_lemon)
 
 if(ROMIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
-endif()
-if(ROMIE_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
 endif()

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
+# The physics, mapping and rendering libraries (Bullet, urdfdom, OctoMap, OSMesa, yaml-cpp,
+# libpng) join this list with the issues that first use them.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build git pkg-config python3
-  libeigen3-dev libgeographiclib-dev liblemon-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libbullet-dev liburdfdom-dev liboctomap-dev libosmesa6-dev libpng-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  build-essential cmake ninja-build
+  libgeographiclib-dev liblemon-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -252,42 +252,41 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   long k = 0;
   for (; k < budget; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
-    // three cut points: either near one another in space (a random node and two short random
-    // walks over the candidates) or in the tour (segments of at most 50 nodes)
-    int p[3];
+    // a double bridge: four cut points, either near one another in space (a random node and
+    // short random walks over the candidates) or in the tour (segments of at most 50 nodes);
+    // R S1 S2 S3 becomes R S3 S2 S1, four new edges that no sequential 3-opt step undoes
+    int p[4];
     if (rng() & 1) {
-      const int v = static_cast<int>(rng() % static_cast<unsigned>(n));
-      int cut[3] = {v, v, v};
-      for (int c = 1; c < 3; ++c) {
-        int w = cut[c - 1];
+      int w = static_cast<int>(rng() % static_cast<unsigned>(n));
+      for (int c = 0; c < 4; ++c) {
+        p[c] = tour.pos(w);
         const int steps = 1 + static_cast<int>(rng() % 3);
         for (int s = 0; s < steps; ++s) {
           const auto& cl = candidates[w];
           if (!cl.empty()) w = cl[rng() % cl.size()];
         }
-        cut[c] = w;
       }
-      for (int c = 0; c < 3; ++c) p[c] = tour.pos(cut[c]);
+      std::sort(p, p + 4);
     } else {
-      const int span = std::min(50, (n - 2) / 2);
-      p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 2 * span - 1));
-      p[1] = p[0] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
-      p[2] = p[1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+      const int span = std::max(1, std::min(50, (n - 4) / 3));
+      p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 3 * span - 1));
+      for (int c = 1; c < 4; ++c) p[c] = p[c - 1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
     }
-    std::sort(p, p + 3);
-    if (p[0] == p[1] || p[1] == p[2] || p[2] >= n - 1) continue;
+    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
     bool fixed = false;
-    for (int c = 0; c < 3; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at(p[c] + 1));
+    for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
     if (fixed) continue;
-    double delta = 0;
     const int a1 = tour.at(p[0]), a2 = tour.at(p[0] + 1), b1 = tour.at(p[1]), b2 = tour.at(p[1] + 1),
-              c1 = tour.at(p[2]), c2 = tour.at(p[2] + 1);
-    // a1 [a2..b1] [b2..c1] c2  ->  a1 [b2..c1] [a2..b1] c2
-    delta += problem.cost(a1, b2) + problem.cost(c1, a2) + problem.cost(b1, c2);
-    delta -= problem.cost(a1, a2) + problem.cost(b1, b2) + problem.cost(c1, c2);
+              c1 = tour.at(p[2]), c2 = tour.at(p[2] + 1), d1 = tour.at(p[3]), d2 = tour.at((p[3] + 1) % n);
+    // a1 [a2..b1] [b2..c1] [c2..d1] d2  ->  a1 [c2..d1] [b2..c1] [a2..b1] d2
+    const double delta = problem.cost(a1, c2) + problem.cost(d1, b2) + problem.cost(c1, a2) + problem.cost(b1, d2) -
+                         problem.cost(a1, a2) - problem.cost(b1, b2) - problem.cost(c1, c2) - problem.cost(d1, d2);
     tour.clear_journal();
-    tour.swap_blocks(p[0], p[1], p[2]);
-    for (int c : {a1, a2, b1, b2, c1, c2}) lk.activate(c);
+    tour.reverse_run(a2, d1);  // d1..c2 c1..b2 b1..a2
+    tour.reverse_run(d1, c2);
+    tour.reverse_run(c1, b2);
+    tour.reverse_run(b1, a2);
+    for (int c : {a1, a2, b1, b2, c1, c2, d1, d2}) lk.activate(c);
     const double gain = lk.optimize(tour);
     if (delta - gain > 1e-7) tour.undo_journal();
     tour.clear_journal();
