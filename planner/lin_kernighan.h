@@ -1,7 +1,8 @@
 // Lin-Kernighan local search (Lin & Kernighan 1973) in the variable-depth 2-opt-move form of
 // Johnson & McGeoch (1997): candidate lists (alpha-nearness), don't-look bits with a queue, the
-// chain kept up to its best closing point, breadth 5/3/1 at the first levels; plus LK's alternate
-// 3-opt step and Or-opt segment moves; and the iterated form driven by double-bridge kicks.
+// chain kept up to its best closing point, breadth 3/2/1 at the first levels; plus LK's alternate
+// 3-opt step (which covers segment insertion, Or-opt's move); and the iterated form driven by
+// double-bridge kicks.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,6 @@ class LinKernighan {
   bool improve_from(ArrayTour& tour, int t1, double* gain);
   bool step(ArrayTour& tour, int level, int t1, int t2, double g);
   bool or3_from(ArrayTour& tour, int t1, double* gain);
-  bool or_opt_from(ArrayTour& tour, int s1, double* gain);
   bool was_added(int a, int b) const;
 
   const Problem& problem_;

@@ -118,6 +118,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
           req.solver = info->name;
           req.options.seed = config.seed + static_cast<std::uint64_t>(k);
           req.options.time_limit_s = config.time_limit_s;
+          req.options.effort = config.effort;
           req.lower_bound = false;
           const auto r = planner::plan(sites, req);
           lengths.push_back(r.length);

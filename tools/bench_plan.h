@@ -20,6 +20,7 @@ struct BenchConfig {
   int repeats = 3;                   // runs of each stochastic solver (deterministic ones run once)
   double time_limit_s = 10;          // per run, for the iterative solvers
   std::uint64_t seed = 1;
+  long effort = 0;                   // solver effort for every run (0: each solver's default)
   std::string reference;             // reference.csv; empty: the one beside each dataset, if any
 };
 

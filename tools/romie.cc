@@ -61,6 +61,7 @@ struct BenchArgs {
   int repeats = 3;
   double time_limit = 10;
   std::uint64_t seed = 1;
+  long effort = 0;
 };
 
 int run_bench_plan(const BenchArgs& a) {
@@ -86,6 +87,7 @@ int run_bench_plan(const BenchArgs& a) {
   c.repeats = a.repeats;
   c.time_limit_s = a.time_limit;
   c.seed = a.seed;
+  c.effort = a.effort;
   c.reference = a.reference;
   const auto rows = tools::run_bench(c);
   const std::string table = tools::bench_markdown(rows);
@@ -134,6 +136,7 @@ int main(int argc, char** argv) {
   b->add_option("--repeats", bench.repeats, "runs of each seeded solver")->capture_default_str();
   b->add_option("--time-limit", bench.time_limit, "seconds per run for iterative solvers")->capture_default_str();
   b->add_option("--seed", bench.seed, "first seed")->capture_default_str();
+  b->add_option("--effort", bench.effort, "solver effort for every run (0: each solver's default)");
   b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
   b->add_option("--markdown", bench.markdown, "also write the table to this file");
 

@@ -45,7 +45,7 @@ double LinKernighan::optimize(ArrayTour& tour) {
     }
     double gain = 0;
     touched_.clear();
-    if (improve_from(tour, t1, &gain) || or3_from(tour, t1, &gain) || or_opt_from(tour, t1, &gain)) {
+    if (improve_from(tour, t1, &gain) || or3_from(tour, t1, &gain)) {
       total += gain;
       for (int c : touched_) activate(c);
       activate(t1);
@@ -80,7 +80,7 @@ bool LinKernighan::improve_from(ArrayTour& tour, int t1, double* gain) {
 // levels are tried only while nothing improving has been found
 bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
   const bool forward = tour.next(t1) == t2;
-  const int breadth = level == 1 ? 5 : level == 2 ? 3 : 1;
+  const int breadth = level == 1 ? 3 : level == 2 ? 2 : 1;  // measured on ity_200..1000 at equal time
   struct Alt {
     int t3, t4;
     double score;
@@ -174,63 +174,8 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   return false;
 }
 
-// removes tour edges (a,b) and (c,d), where b and d lie on the same side of a and c, and adds
-// (a,c) and (b,d)
-static void make_move(ArrayTour& tour, int a, int b, int c, int d) {
-  if (tour.next(a) == b) tour.two_opt_move(a, c);
-  else tour.two_opt_move(b, d);
-}
-
-// Or-opt: move the segment of 1-3 nodes that starts at s1 (in either direction) between a
-// candidate c of one of its ends and c's tour neighbour d, reversed or not
-bool LinKernighan::or_opt_from(ArrayTour& tour, int s1, double* gain) {
-  if (tour.size() < 8) return false;
-  for (int dir = 0; dir < 2; ++dir) {
-    auto fwd = [&](int c) { return dir == 0 ? tour.next(c) : tour.prev(c); };
-    auto bwd = [&](int c) { return dir == 0 ? tour.prev(c) : tour.next(c); };
-    int seg[3] = {s1, -1, -1};
-    for (int len = 1; len <= 3; ++len) {
-      if (len > 1) seg[len - 1] = fwd(seg[len - 2]);
-      const int s2 = seg[len - 1];
-      const int p = bwd(s1), q = fwd(s2);
-      if (len > 1 && problem_.is_fixed(seg[len - 2], s2)) break;  // keep tied edges inside moves simple
-      if (problem_.is_fixed(p, s1) || problem_.is_fixed(s2, q)) continue;
-      const double g1 = problem_.cost(p, s1) + problem_.cost(s2, q) - problem_.cost(p, q);
-      if (g1 <= kEps) continue;
-      auto outside = [&](int c) {
-        if (c == p || c == q) return false;
-        for (int k = 0; k < len; ++k)
-          if (seg[k] == c) return false;
-        return true;
-      };
-      for (int end = 0; end < (len == 1 ? 1 : 2); ++end) {
-        const int e = end == 0 ? s1 : s2;
-        const int other = end == 0 ? s2 : s1;
-        for (int c : candidates_[e]) {
-          if (!outside(c)) continue;
-          for (int side = 0; side < 2; ++side) {
-            const int d = side == 0 ? fwd(c) : bwd(c);
-            if (!outside(d) || problem_.is_fixed(c, d)) continue;
-            const double delta = g1 + problem_.cost(c, d) - problem_.cost(c, e) - problem_.cost(other, d);
-            if (delta <= kEps) continue;
-            // name the pair so that D follows C in direction `dir`; x is the end that joins C
-            const int C = side == 0 ? c : d, D = side == 0 ? d : c;
-            const int x = side == 0 ? e : other;
-            make_move(tour, p, s1, C, D);   // p C .. q s2 .. s1 D
-            make_move(tour, p, C, q, s2);   // p q .. C s2 .. s1 D
-            if (x == s1 && len > 1) make_move(tour, C, s2, s1, D);  // C s1 .. s2 D
-            *gain = delta;
-            touched_.insert(touched_.end(), {p, q, c, d, s1, s2});
-            return true;
-          }
-        }
-      }
-    }
-  }
-  return false;
-}
-
-long default_kicks(int n) { return std::max<long>(3000, 15L * n); }
+// about 0.2 s for 200 sites and 2 s for 1000 on the reference machine (planner/BENCHMARK.md)
+long default_kicks(int n) { return std::max<long>(2500, 13L * n); }
 
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
