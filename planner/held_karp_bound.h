@@ -31,7 +31,7 @@ OneTree one_tree(const CandidateGraph& graph, const std::vector<double>& pi);
 OneTree one_tree(const Problem& problem, const std::vector<double>& pi);
 
 struct AscentOptions {
-  int max_iterations = 5000;
+  int max_iterations = 1500;  // enough for every set up to 2000 sites; caps the cost on larger ones
   int max_initial_period = 400;
 };
 

@@ -174,8 +174,11 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   return false;
 }
 
-// about 0.2 s for 200 sites and 2 s for 1000 on the reference machine (planner/BENCHMARK.md)
-long default_kicks(int n) { return std::max<long>(2500, 13L * n); }
+long default_kicks(int n) {
+  // 13 per node is about 0.2 s at 200 sites and 2 s at 1000 here; growth slows past 2000 so that
+  // 10 000 sites stay well inside 30 s
+  return std::max<long>(2500, std::min<long>(13L * n, 10000L + 8L * n));
+}
 
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
