@@ -58,7 +58,10 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
                                         long* kicks_done);
 
-// the default kick budget for a problem of n nodes
-long default_kicks(int n);
+// up to this many sites an open route's dummy is a candidate of every site (solve_context.cc)
+constexpr int kDummyEverywhereMaxSites = 3000;
+
+// the default kick budget for a problem
+long default_kicks(const Problem& problem);
 
 }  // namespace romie::planner

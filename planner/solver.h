@@ -50,7 +50,7 @@ class SolveContext {
   const std::vector<std::vector<int>>& nearest_with_dummy();
   const CandidateGraph& candidate_graph();
   const AscentResult& ascent();
-  // 5 alpha-nearest candidates of every node (dummy included)
+  // 5 alpha-nearest candidates of every node; for an open route every site also lists the dummy
   const std::vector<std::vector<int>>& alpha_candidates();
   bool has_ascent() const { return ascent_.has_value(); }
 

@@ -174,10 +174,13 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   return false;
 }
 
-long default_kicks(int n) {
+long default_kicks(const Problem& problem) {
   // 13 per node is about 0.2 s at 200 sites and 2 s at 1000 here; growth slows past 2000 so that
-  // 10 000 sites stay well inside 30 s
-  return std::max<long>(2500, std::min<long>(13L * n, 10000L + 8L * n));
+  // 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which makes each
+  // kick about 1.7x dearer and each one more useful: they get two thirds
+  const long n = problem.size();
+  const long kicks = std::max<long>(2500, std::min<long>(13 * n, 10000 + 8 * n));
+  return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
@@ -195,7 +198,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     return tour.nodes();
   }
   std::mt19937_64 rng(options.seed);
-  const long budget = options.kicks > 0 ? options.kicks : default_kicks(n);
+  const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   Deadline deadline(options.time_limit_s);
   long k = 0;
   for (; k < budget; ++k) {

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "planner/lin_kernighan.h"
 #include "planner/neighbours.h"
 #include "planner/solver.h"
 
@@ -41,7 +42,20 @@ const AscentResult& SolveContext::ascent() {
 }
 
 const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
-  if (!alpha_) alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), 5);
+  if (alpha_) return *alpha_;
+  alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), 5);
+  if (problem_.has_dummy()) {
+    // every site may become the free end: with the dummy among its candidates, LK can end the
+    // route at any site in one move (measured: 0.19 % -> 0.09 % on ity_500 open, 0.17 % -> 0.07 %
+    // on ity_1000 open at equal time). Each such move flips an arbitrary stretch of the tour, so
+    // above 3000 sites (41 s instead of 24 s at 10 000) the dummy keeps its alpha-nearest only
+    const int d = problem_.sites();
+    if (d > kDummyEverywhereMaxSites) return *alpha_;
+    for (int i = 0; i < d; ++i) {
+      auto& l = (*alpha_)[i];
+      if (std::find(l.begin(), l.end(), d) == l.end()) l.push_back(d);
+    }
+  }
   return *alpha_;
 }
 
