@@ -1,6 +1,7 @@
 // Geometric neighbour lists of the real sites (the dummy node has no position).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "planner/problem.h"
@@ -14,8 +15,33 @@ std::vector<std::vector<int>> nearest_neighbours(const Problem& problem, int k);
 // quadrant neighbours keep clustered fields connected across their gaps
 std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k, int per_quadrant);
 
-// the edges of a minimum spanning tree of the complete graph on the real sites (dense Prim),
-// as parent[i] (-1 for the root 0)
+// Prim's algorithm on the complete graph of n nodes rooted at 0, O(n^2) without a heap (the right
+// form for a complete graph); returns parent[i] (-1 at the root), and the join order and total
+// weight when asked
+template <class Cost>
+std::vector<int> dense_prim(int n, Cost&& cost, std::vector<int>* order = nullptr, double* weight = nullptr) {
+  std::vector<int> parent(n, -1);
+  std::vector<double> key(n, std::numeric_limits<double>::infinity());
+  std::vector<char> in_tree(n, 0);
+  key[0] = 0;
+  for (int step = 0; step < n; ++step) {
+    int u = -1;
+    for (int v = 0; v < n; ++v)
+      if (!in_tree[v] && (u < 0 || key[v] < key[u])) u = v;
+    in_tree[u] = 1;
+    if (order) order->push_back(u);
+    if (weight && step > 0) *weight += key[u];
+    for (int v = 0; v < n; ++v) {
+      if (in_tree[v]) continue;
+      const double c = cost(u, v);
+      if (c < key[v]) key[v] = c, parent[v] = u;
+    }
+  }
+  return parent;
+}
+
+// the edges of a minimum spanning tree of the complete graph on the real sites, as parent[i]
+// (-1 for the root 0)
 std::vector<int> minimum_spanning_tree(const Problem& problem);
 
 }  // namespace romie::planner

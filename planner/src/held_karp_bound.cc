@@ -97,24 +97,8 @@ OneTree one_tree(const CandidateGraph& graph, const std::vector<double>& pi) {
 OneTree one_tree(const Problem& problem, const std::vector<double>& pi) {
   const int n = problem.size();
   OneTree t;
-  t.parent.assign(n, -1);
   t.order.reserve(n);
-  std::vector<double> key(n, kInf);
-  std::vector<char> done(n, 0);
-  key[0] = 0;
-  for (int step = 0; step < n; ++step) {
-    int u = -1;
-    for (int v = 0; v < n; ++v)
-      if (!done[v] && (u < 0 || key[v] < key[u])) u = v;
-    done[u] = 1;
-    t.order.push_back(u);
-    t.weight += step == 0 ? 0.0 : key[u];
-    for (int v = 0; v < n; ++v) {
-      if (done[v]) continue;
-      const double w = problem.cost(u, v) + pi[u] + pi[v];
-      if (w < key[v]) key[v] = w, t.parent[v] = u;
-    }
-  }
+  t.parent = dense_prim(n, [&](int u, int v) { return problem.cost(u, v) + pi[u] + pi[v]; }, &t.order, &t.weight);
   close_one_tree(t, n, [&](int v, auto&& visit) {
     for (int j = 0; j < n; ++j)
       if (j != v) visit(j, problem.cost(v, j) + pi[v] + pi[j]);

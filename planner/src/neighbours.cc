@@ -71,23 +71,7 @@ std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k,
 }
 
 std::vector<int> minimum_spanning_tree(const Problem& problem) {
-  const int n = problem.sites();
-  std::vector<int> parent(n, -1);
-  std::vector<double> key(n, std::numeric_limits<double>::infinity());
-  std::vector<char> in_tree(n, 0);
-  key[0] = 0;
-  for (int step = 0; step < n; ++step) {
-    int u = -1;
-    for (int v = 0; v < n; ++v)
-      if (!in_tree[v] && (u < 0 || key[v] < key[u])) u = v;
-    in_tree[u] = 1;
-    for (int v = 0; v < n; ++v) {
-      if (in_tree[v]) continue;
-      const double d = problem.distance(u, v);
-      if (d < key[v]) key[v] = d, parent[v] = u;
-    }
-  }
-  return parent;
+  return dense_prim(problem.sites(), [&](int i, int j) { return problem.distance(i, j); });
 }
 
 }  // namespace romie::planner
