@@ -16,6 +16,8 @@
 namespace romie::planner {
 namespace {
 
+constexpr double kMaxPlanar = 1e8;  // metres
+
 std::string trim(const std::string& s) {
   size_t b = 0, e = s.size();
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
@@ -127,7 +129,13 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
                                        std::to_string(cells.size()));
     const double a = parse_number(cells[col_a], name, line, name_a);
     const double b = parse_number(cells[col_b], name, line, name_b);
-    if (s.geographic()) check_geographic(a, b, name, line, "lat", "lon");
+    if (s.geographic()) {
+      check_geographic(a, b, name, line, "lat", "lon");
+    } else if (std::abs(a) > kMaxPlanar || std::abs(b) > kMaxPlanar) {
+      // squared distances of larger values overflow; no field is this big
+      throw InputError(name, line, std::string(std::abs(a) > kMaxPlanar ? "x" : "y") +
+                                       " is outside +-1e8 m");
+    }
     s.a.push_back(a);
     s.b.push_back(b);
     s.line.push_back(line);

@@ -75,6 +75,10 @@ TEST(SitesCsv, LatitudeOutOfRange) {
   EXPECT_NE(csv_error("lat,lon\n6,-8.10\n6.87,-181\n").find("t.csv:3: lon -181"), std::string::npos);
 }
 
+TEST(SitesCsv, PlanarCoordinatesTooLargeToMeasure) {
+  EXPECT_EQ(csv_error("x,y\n0,0\n1e300,5\n"), "t.csv:3: x is outside +-1e8 m");
+}
+
 TEST(SitesCsv, EmptyAndShortRows) {
   EXPECT_EQ(csv_error("lat,lon\n6.88,\n6.87,-8.09\n"), "t.csv:2: field 'lon' is empty");
   EXPECT_EQ(csv_error("lat,lon\n6.88\n"), "t.csv:2: expected 2 fields, found 1");
