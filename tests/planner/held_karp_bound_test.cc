@@ -37,6 +37,22 @@ TEST(HeldKarpBound, NeverExceedsTheOptimumAndIsClose) {
   }
 }
 
+TEST(HeldKarpBound, IsTightOnTheRealSmallSets) {
+  // optima from data/ity/reference.csv (geodesic rows); the ascent closes ity_20 completely
+  const struct {
+    const char* file;
+    double optimum, within;
+  } sets[] = {{"/ity/ity_20.csv", 13315.048, 1e-4}, {"/ity/ity_50.csv", 18680.027, 0.01}};
+  for (const auto& set : sets) {
+    const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + set.file);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    const double lb = route_lower_bound(p, c.ascent());
+    EXPECT_LE(lb, set.optimum);
+    EXPECT_GE(lb, set.optimum * (1 - set.within)) << set.file;
+  }
+}
+
 TEST(AlphaNearness, CandidatesHoldMostOptimalEdges) {
   const SiteSet sites = testing::random_planar(18, 99);
   const Problem p(sites, ProblemSpec{});
