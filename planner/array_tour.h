@@ -3,7 +3,7 @@
 // for LK on instances of this size).
 #pragma once
 
-#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace romie::planner {
@@ -44,14 +44,9 @@ class ArrayTour {
     reverse((start + len_y) % n, pos_[first]);
   }
 
-  // move the block of positions [p+1, q] behind the block [q+1, r] (p < q < r): a double bridge
-  void swap_blocks(int p, int q, int r) {
-    rotate(p + 1, q + 1, r + 1);
-  }
-
   // exchange the positions of two nodes
   void swap_nodes(int u, int v) {
-    if (journaling_) journal_.push_back({Op::Swap, u, v, 0});
+    if (journaling_) journal_.push_back({Op::Swap, u, v});
     const int pu = pos_[u], pv = pos_[v];
     tour_[pu] = v, pos_[v] = pu;
     tour_[pv] = u, pos_[u] = pv;
@@ -89,13 +84,12 @@ class ArrayTour {
 
  private:
   struct Op {
-    enum Kind { Reverse, Rotate, Swap } kind;
-    int a, b, c;
+    enum Kind { Reverse, Swap } kind;
+    int a, b;
   };
 
   void apply_inverse(const Op& op) {
     if (op.kind == Op::Reverse) reverse(op.a, op.b);
-    else if (op.kind == Op::Rotate) rotate(op.a, op.a + (op.c - op.b), op.c);
     else swap_nodes(op.a, op.b);
   }
 
@@ -103,7 +97,7 @@ class ArrayTour {
   void reverse(int i, int j) {
     const int n = size();
     int len = (j - i + n) % n + 1;
-    if (journaling_) journal_.push_back({Op::Reverse, i, j, 0});
+    if (journaling_) journal_.push_back({Op::Reverse, i, j});
     for (int k = 0; k < len / 2; ++k) {
       const int c1 = tour_[i], c2 = tour_[j];
       tour_[i] = c2, pos_[c2] = i;
@@ -111,11 +105,6 @@ class ArrayTour {
       if (++i == n) i = 0;
       if (--j < 0) j = n - 1;
     }
-  }
-  void rotate(int first, int middle, int last) {
-    if (journaling_) journal_.push_back({Op::Rotate, first, middle, last});
-    std::rotate(tour_.begin() + first, tour_.begin() + middle, tour_.begin() + last);
-    for (int k = first; k < last; ++k) pos_[tour_[k]] = k;
   }
 
   std::vector<int> tour_;

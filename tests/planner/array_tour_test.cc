@@ -37,7 +37,7 @@ TEST(ArrayTour, JournalUndoesEverything) {
   t.clear_journal();
   t.two_opt_move(1, 6);
   const size_t mark = t.mark();
-  t.swap_blocks(0, 3, 7);
+  t.swap_runs(7, 9, 3);  // across the array end
   t.swap_nodes(2, 9);
   t.undo_to(mark);
   ArrayTour u(start);
