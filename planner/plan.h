@@ -10,6 +10,11 @@
 
 namespace romie::planner {
 
+// the wall-clock cap a metaheuristic or learner gets when the request sets none: their default
+// budgets are deterministic counts that finish well inside it up to 1000 sites, and it keeps a
+// tabu search on 10 000 sites (85 ms an iteration, 200 000 iterations) from running 5 hours
+constexpr double kDefaultIterativeTimeLimitS = 60.0;
+
 struct PlanRequest {
   ProblemSpec spec;
   std::string solver;  // empty: the default solver
@@ -32,6 +37,8 @@ struct PlanResult {
   long iterations = 0;
   double time_s = 0;        // the solver's wall time
   double bound_time_s = 0;  // extra wall time the bound took
+  double time_limit_s = 0;  // the wall-clock cap the solver ran under (infinity: none)
+  bool hit_time_limit = false;  // it stopped at that cap, so the answer depends on the machine
   std::vector<std::pair<int, int>> duplicates;
 };
 

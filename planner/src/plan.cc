@@ -1,5 +1,6 @@
 #include "planner/plan.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "planner/input_error.h"
@@ -12,10 +13,15 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   const Problem problem(sites, request.spec);
   SolveContext context(problem);
 
+  SolveOptions options = request.options;
+  const bool iterative = solver->family == SolverFamily::Metaheuristic || solver->family == SolverFamily::ReinforcementLearning;
+  if (iterative && !std::isfinite(options.time_limit_s)) options.time_limit_s = kDefaultIterativeTimeLimitS;
   const Deadline clock(1e300);
-  SolveResult r = solver->solve(problem, request.options, context);
+  SolveResult r = solver->solve(problem, options, context);
   PlanResult out;
   out.time_s = clock.elapsed();
+  out.time_limit_s = options.time_limit_s;
+  out.hit_time_limit = std::isfinite(options.time_limit_s) && out.time_s >= options.time_limit_s;
   if (!is_valid_tour(problem, r.tour)) throw std::logic_error(solver->name + " returned an invalid tour");
 
   out.solver = solver->name;

@@ -56,6 +56,20 @@ TEST(CliPlan, PrintsTheContractFields) {
   // the optimum of ity_20 (data/ity/reference.csv, geodesic)
   EXPECT_NEAR(j["length_m"].get<double>(), 13315.048, 0.01);
   EXPECT_LE(j["lower_bound_m"].get<double>(), j["length_m"].get<double>());
+  EXPECT_TRUE(j["time_limit_s"].is_null());  // the default solver's budget is a kick count
+  EXPECT_EQ(j["hit_time_limit"], false);
+}
+
+TEST(CliPlan, IterativeSolversGetADefaultCapAndSayWhenTheyHitIt) {
+  const auto gls = nlohmann::json::parse(romie("plan " + kIty20 + " --solver GLS").out);
+  EXPECT_EQ(gls["time_limit_s"], 60.0);
+  EXPECT_EQ(gls["hit_time_limit"], false);
+  // a tabu walk of a million iterations cannot finish in a tenth of a second
+  const Result r = romie("plan " + std::string(ROMIE_DATA_DIR) + "/ity/ity_200.csv --solver TS --effort 1000000 --time-limit 0.1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto ts = nlohmann::json::parse(r.out);
+  EXPECT_EQ(ts["hit_time_limit"], true);
+  EXPECT_LT(ts["iterations"].get<long>(), 1000000);
 }
 
 TEST(CliPlan, HonoursObjectiveStartEndAndSolver) {
