@@ -3,6 +3,7 @@
 // and returns it as a closed tour over Problem::size() nodes.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "planner/problem.h"
@@ -22,6 +23,10 @@ RouteEnds route_ends(const Problem& problem);
 double arc(const Problem& problem, const RouteEnds& ends, int i, int j);
 // the closed tour over problem nodes for a route start..terminal given as a node sequence
 std::vector<int> tour_from_route(const Problem& problem, const RouteEnds& ends, const std::vector<int>& route);
+
+// the node sequence of a path or cycle whose nodes hold up to two neighbours each (-1: none),
+// walked from `start` (an end of a path) until it ends or comes back
+std::vector<int> walk_links(const std::vector<std::array<int, 2>>& links, int start);
 
 // nearest neighbour: extend the route from its last node to the cheapest unvisited node
 std::vector<int> path_cheapest_arc(const Problem& problem);

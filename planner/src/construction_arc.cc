@@ -20,19 +20,6 @@ struct DisjointSets {
   std::vector<int> parent;
 };
 
-// walks an undirected degree-2 edge structure from `start` into a node sequence
-std::vector<int> walk(const std::vector<std::array<int, 2>>& adj, int start) {
-  std::vector<int> seq{start};
-  int prev = -1, cur = start;
-  for (;;) {
-    const int nxt = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
-    if (nxt < 0 || nxt == start) break;
-    seq.push_back(nxt);
-    prev = cur, cur = nxt;
-  }
-  return seq;
-}
-
 }  // namespace
 
 std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& context) {
@@ -90,7 +77,7 @@ std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& conte
     if (degree[v] < 2) ends.push_back(v);
   if (ends.size() == 2) link(ends[0], ends[1]);
   (void)edges;
-  return walk(adj, problem.start());
+  return walk_links(adj, problem.start());
 }
 
 namespace {

@@ -20,6 +20,17 @@ double arc(const Problem& problem, const RouteEnds& ends, int i, int j) {
   return problem.distance(i, j);
 }
 
+std::vector<int> walk_links(const std::vector<std::array<int, 2>>& links, int start) {
+  std::vector<int> seq{start};
+  for (int prev = -1, cur = start;;) {
+    const int nxt = links[cur][0] != prev ? links[cur][0] : links[cur][1];
+    if (nxt < 0 || nxt == start) break;
+    seq.push_back(nxt);
+    prev = cur, cur = nxt;
+  }
+  return seq;
+}
+
 std::vector<int> tour_from_route(const Problem& problem, const RouteEnds& ends, const std::vector<int>& route) {
   std::vector<int> tour;
   tour.reserve(problem.size());

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cctype>
 
 #include "planner/construction.h"
@@ -27,17 +28,16 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   if (p.sites() <= 12) return held_karp_exact(p);
   const auto& cand = c.alpha_candidates();
   if (c.ascent().tree_is_tour) {  // the 1-tree is a tour: it is optimal
-    std::vector<int> tour;
     const auto& t = c.ascent().tree;
-    std::vector<std::vector<int>> adj(p.size());
+    std::vector<std::array<int, 2>> links(p.size(), {-1, -1});
+    auto link = [&](int a, int b) {
+      links[a][links[a][0] >= 0] = b;
+      links[b][links[b][0] >= 0] = a;
+    };
     for (int v = 0; v < p.size(); ++v)
-      if (t.parent[v] >= 0) adj[v].push_back(t.parent[v]), adj[t.parent[v]].push_back(v);
-    adj[t.special].push_back(t.special_partner), adj[t.special_partner].push_back(t.special);
-    for (int prev = -1, cur = 0; static_cast<int>(tour.size()) < p.size();) {
-      tour.push_back(cur);
-      const int nxt = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
-      prev = cur, cur = nxt;
-    }
+      if (t.parent[v] >= 0) link(v, t.parent[v]);
+    link(t.special, t.special_partner);
+    const std::vector<int> tour = walk_links(links, 0);
     if (is_valid_tour(p, tour)) return {tour, true, 0};
   }
   IteratedLkOptions lk;

@@ -75,12 +75,7 @@ std::vector<int> savings(const Problem& problem, SolveContext& context) {
     if (degree(v) < 2 && (ends.closed || is_head[v])) { first = v; break; }
   if (inner.size() == 1) first = inner[0];
   std::vector<int> route{ends.start};
-  for (int prev = -1, cur = first; cur >= 0;) {
-    route.push_back(cur);
-    const int nxt = nb[cur][0] != prev ? nb[cur][0] : nb[cur][1];
-    prev = cur, cur = nxt;
-    if (cur == first) break;
-  }
+  for (int v : walk_links(nb, first)) route.push_back(v);
   route.push_back(ends.terminal);
   return tour_from_route(problem, ends, route);
 }
