@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/input_error.h"
+#include "planner/held_karp_bound.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 
@@ -84,9 +85,9 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
       base.spec.objective = objective;
       base.spec.metric = sites.geographic() ? config.metric : planner::Metric::Planar;
       // the bound once per dataset and objective
-      planner::PlanRequest bound_request = base;
-      bound_request.solver = "PATH_CHEAPEST_ARC";
-      const auto bound_run = planner::plan(sites, bound_request);
+      const planner::Problem bound_problem(sites, base.spec);
+      planner::SolveContext bound_context(bound_problem);
+      const double lower_bound = planner::route_lower_bound(bound_problem, bound_context.ascent());
       std::optional<double> ref;
       bool ref_optimal = false;
       for (const auto& r : reference)
@@ -110,7 +111,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
         row.n = sites.size();
         row.reference = ref;
         row.reference_optimal = ref_optimal;
-        row.lower_bound = *bound_run.lower_bound;
+        row.lower_bound = lower_bound;
         std::vector<double> lengths, times;
         const int runs = info->stochastic ? config.repeats : 1;
         for (int k = 0; k < runs; ++k) {
