@@ -10,7 +10,9 @@ namespace romie::planner {
 
 class ArrayTour {
  public:
-  explicit ArrayTour(const std::vector<int>& tour) : tour_(tour), pos_(tour.size()) {
+  // `journal`: record changes for undo (searches that never revert pass false)
+  explicit ArrayTour(const std::vector<int>& tour, bool journal = true)
+      : tour_(tour), pos_(tour.size()), journaling_(journal) {
     for (int k = 0; k < size(); ++k) pos_[tour_[k]] = k;
   }
 
@@ -55,11 +57,6 @@ class ArrayTour {
   // the journal records every change since the last clear_journal(), so undo_journal() can
   // revert them all and undo_to() the ones after a mark
   void clear_journal() { journal_.clear(); }
-  // searches that never revert (the metaheuristics) switch the journal off
-  void set_journaling(bool on) {
-    journaling_ = on;
-    journal_.clear();
-  }
   void undo_journal() {
     const bool was = journaling_;
     journaling_ = false;
@@ -110,7 +107,7 @@ class ArrayTour {
   std::vector<int> tour_;
   std::vector<int> pos_;
   std::vector<Op> journal_;
-  bool journaling_ = true;
+  bool journaling_;
 };
 
 }  // namespace romie::planner

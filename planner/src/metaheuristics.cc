@@ -22,6 +22,15 @@ auto true_cost(const Problem& p) {
   return [&p](int i, int j) { return p.cost(i, j); };
 }
 
+// the best tour of a walk, finished with a true-cost descent
+std::vector<int> polished(const Problem& p, const std::vector<std::vector<int>>& cand, const std::vector<int>& best) {
+  ArrayTour tour(best, false);
+  Descent descent(p, cand);
+  descent.activate_all();
+  descent.run(tour, true_cost(p));
+  return tour.nodes();
+}
+
 // moves/iterations budget: the caller's effort, or `per_node` times the size
 long budget(const SolveOptions& o, const Problem& p, long per_node) {
   return o.effort > 0 ? o.effort : per_node * p.size();
@@ -30,8 +39,7 @@ long budget(const SolveOptions& o, const Problem& p, long per_node) {
 }  // namespace
 
 SolveResult greedy_descent(const Problem& problem, const SolveOptions&, SolveContext& context) {
-  ArrayTour tour(path_cheapest_arc(problem));
-  tour.set_journaling(false);
+  ArrayTour tour(path_cheapest_arc(problem), false);
   Descent descent(problem, context.nearest_with_dummy());
   descent.activate_all();
   const long moves = descent.run(tour, true_cost(problem));
@@ -40,8 +48,7 @@ SolveResult greedy_descent(const Problem& problem, const SolveOptions&, SolveCon
 
 SolveResult guided_local_search(const Problem& problem, const SolveOptions& options, SolveContext& context) {
   const auto& cand = context.nearest_with_dummy();
-  ArrayTour tour(path_cheapest_arc(problem));
-  tour.set_journaling(false);
+  ArrayTour tour(path_cheapest_arc(problem), false);
   Descent descent(problem, cand);
   descent.activate_all();
   descent.run(tour, true_cost(problem));
@@ -85,20 +92,13 @@ SolveResult guided_local_search(const Problem& problem, const SolveOptions& opti
     const double c = problem.tour_cost(tour.nodes());
     if (c < best_cost - 1e-9) best_cost = c, best = tour.nodes();
   }
-  // finish with a true-cost descent from the best tour
-  ArrayTour final_tour(best);
-  final_tour.set_journaling(false);
-  Descent polish(problem, cand);
-  polish.activate_all();
-  polish.run(final_tour, true_cost(problem));
-  return {final_tour.nodes(), false, r};
+  return {polished(problem, cand, best), false, r};
 }
 
 SolveResult simulated_annealing(const Problem& problem, const SolveOptions& options, SolveContext& context) {
   const auto& cand = context.nearest_with_dummy();
   const int n = problem.size();
-  ArrayTour tour(path_cheapest_arc(problem));
-  tour.set_journaling(false);
+  ArrayTour tour(path_cheapest_arc(problem), false);
   std::mt19937_64 rng(options.seed);
   auto cost = true_cost(problem);
   // a random neighbourhood move anchored at a random node
@@ -145,12 +145,7 @@ SolveResult simulated_annealing(const Problem& problem, const SolveOptions& opti
       if (current < best_cost - 1e-9) best_cost = current, best = tour.nodes();
     }
   }
-  ArrayTour final_tour(best);
-  final_tour.set_journaling(false);
-  Descent polish(problem, cand);
-  polish.activate_all();
-  polish.run(final_tour, cost);
-  return {final_tour.nodes(), false, m};
+  return {polished(problem, cand, best), false, m};
 }
 
 namespace {
@@ -161,8 +156,7 @@ template <class Admissible, class Taken>
 SolveResult tabu_walk(const Problem& problem, const SolveOptions& options, SolveContext& context,
                       long per_node, Admissible admissible, Taken taken) {
   const auto& cand = context.nearest_with_dummy();
-  ArrayTour tour(path_cheapest_arc(problem));
-  tour.set_journaling(false);
+  ArrayTour tour(path_cheapest_arc(problem), false);
   auto cost = true_cost(problem);
   double current = problem.tour_cost(tour.nodes());
   double best_cost = current;
