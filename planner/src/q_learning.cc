@@ -213,7 +213,10 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
 
 }  // namespace
 
-long default_episodes(int) { return 30000; }
+// every episode updates n of the n x n table's entries, so n-proportional training gives every
+// entry about the same number of updates at any size (360 each); 30000 is the floor that
+// reproduces the study's lengths on its 20- and 50-site sets
+long default_episodes(int sites) { return std::max(30000L, 360L * sites); }
 
 int q_learning_max_sites() { return 5000; }
 
