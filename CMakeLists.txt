@@ -26,6 +26,8 @@ endif()
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(planner)
+add_subdirectory(robot)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(ROMIE_BUILD_TESTS)

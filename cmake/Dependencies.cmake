@@ -18,3 +18,25 @@ add_library(LEMON::lemon ALIAS romie_dep_lemon)
 if(ROMIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+
+# Physics: Bullet in double precision (the Debian -float64 build): a field spans kilometres and
+# single precision would leave ~0.1 mm steps in positions 2 km from the origin.
+find_path(ROMIE_BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
+add_library(romie_dep_bullet INTERFACE)
+target_include_directories(romie_dep_bullet SYSTEM INTERFACE ${ROMIE_BULLET_INCLUDE_DIR})
+target_compile_definitions(romie_dep_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
+foreach(lib BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
+  find_library(ROMIE_${lib}_LIB ${lib} REQUIRED)
+  target_link_libraries(romie_dep_bullet INTERFACE ${ROMIE_${lib}_LIB})
+endforeach()
+add_library(Bullet::Bullet ALIAS romie_dep_bullet)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+# URDF: urdfdom (parser), tinyxml (to give line numbers of bad elements), console_bridge (urdfdom's log)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom console_bridge tinyxml)
+add_library(romie_dep_urdfdom INTERFACE)
+target_link_libraries(romie_dep_urdfdom INTERFACE PkgConfig::URDFDOM)
+add_library(urdfdom::urdfdom ALIAS romie_dep_urdfdom)

@@ -6,11 +6,17 @@ add_executable(romie_tests
   planner/problem_test.cc
   planner/sites_test.cc
   planner/solvers_test.cc
+  robot/drive_model_test.cc
+  robot/robot_description_test.cc
+  sim/physics_world_test.cc
+  sim/world_file_test.cc
   tools/cli_test.cc
 )
-target_link_libraries(romie_tests PRIVATE romie::planner romie_tools GTest::gtest_main)
+target_include_directories(romie_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools GTest::gtest_main)
 target_compile_definitions(romie_tests PRIVATE
   ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ROMIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROMIE_BINARY="$<TARGET_FILE:romie>")
 add_dependencies(romie_tests romie)
 gtest_discover_tests(romie_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
-# The physics, mapping and rendering libraries (Bullet, urdfdom, OctoMap, OSMesa, yaml-cpp,
-# libpng) join this list with the issues that first use them.
+# The mapping and rendering libraries (OctoMap, OSMesa, libpng) join this list with the issue
+# that first uses them.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build
-  libgeographiclib-dev liblemon-dev nlohmann-json3-dev libcli11-dev
+  build-essential cmake ninja-build pkgconf
+  libgeographiclib-dev liblemon-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libeigen3-dev
+  libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   libgtest-dev
 )
 missing=()

@@ -12,8 +12,12 @@
 #include "planner/input_error.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
+#include "robot/robot_description.h"
+#include "sim/world_description.h"
+#include "tools/bench_physics.h"
 #include "tools/bench_plan.h"
 #include "tools/plan_output.h"
+#include "tools/world_summary.h"
 
 namespace {
 
@@ -96,6 +100,32 @@ int run_bench_plan(const BenchArgs& a) {
   return 0;
 }
 
+struct WorldArgs {
+  std::string world, robot, sites;
+};
+
+int run_world(const WorldArgs& a) {
+  const sim::WorldDescription world = sim::load_world(a.world);
+  std::vector<Eigen::Vector2d> keep_out;
+  if (world.start) keep_out.push_back(world.start->head<2>());
+  if (!a.sites.empty()) {
+    const auto sites = tools::sites_in_world(world, a.sites);
+    keep_out.insert(keep_out.end(), sites.begin(), sites.end());
+  }
+  nlohmann::json answer = tools::describe_world(world, sim::place_obstacles(world, keep_out));
+  if (!a.robot.empty()) answer["robot"] = tools::describe_robot(robot::load_robot(a.robot));
+  std::cout << answer.dump(2) << std::endl;
+  return 0;
+}
+
+int run_bench_physics(const tools::PhysicsBenchConfig& c) {
+  if (!(c.sim_seconds > 0)) throw InputError("--seconds", 0, "must be a positive number of simulated seconds");
+  if (!(c.step_s >= 1e-6 && c.step_s <= 0.1)) throw InputError("--step", 0, "must be in [1e-6, 0.1] seconds");
+  if (c.solver_iterations < 1) throw InputError("--solver-iterations", 0, "must be at least 1");
+  std::cout << tools::run_physics_bench(c).dump(2) << std::endl;
+  return 0;
+}
+
 int list_solvers() {
   for (const auto& s : planner::solvers()) {
     std::cout << s.name;
@@ -110,7 +140,7 @@ int list_solvers() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"romie: the ROMIE sampling-robot testbed (global path planner)"};
+  CLI::App app{"romie: the ROMIE sampling-robot testbed"};
   app.require_subcommand(1);
 
   PlanArgs plan;
@@ -142,6 +172,20 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("solvers", "list the solvers and their aliases");
 
+  WorldArgs world;
+  auto* w = app.add_subcommand("world", "check a world file (and a robot) and describe them as JSON");
+  w->add_option("WORLD", world.world, "world file (worlds/*.yaml)")->required();
+  w->add_option("--robot", world.robot, "robot parameter file (e.g. robot/romie.yaml) to check too");
+  w->add_option("--sites", world.sites, "sites whose keep-out the generated obstacles respect");
+
+  tools::PhysicsBenchConfig physics;
+  auto* bp = app.add_subcommand("bench-physics", "physics steps per wall second, robot driving through a world (prints JSON)");
+  bp->add_option("--world", physics.world, "world file")->capture_default_str();
+  bp->add_option("--robot", physics.robot, "robot parameter file")->capture_default_str();
+  bp->add_option("--seconds", physics.sim_seconds, "simulated seconds to drive")->capture_default_str();
+  bp->add_option("--step", physics.step_s, "physics step (s)")->capture_default_str();
+  bp->add_option("--solver-iterations", physics.solver_iterations, "Bullet solver iterations per step")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -155,6 +199,8 @@ int main(int argc, char** argv) {
   try {
     if (*p) return run_plan(plan);
     if (*b) return run_bench_plan(bench);
+    if (*w) return run_world(world);
+    if (*bp) return run_bench_physics(physics);
     return list_solvers();
   } catch (const InputError& e) {
     std::cerr << "romie: " << e.what() << "\n";

@@ -160,3 +160,54 @@ TEST(CliSolvers, ListsEveryStudyName) {
 }
 
 }  // namespace
+
+namespace {
+
+const std::string kSource = ROMIE_SOURCE_DIR;
+
+TEST(CliWorld, DescribesAWorldAndARobot) {
+  const Result r = romie("world " + kSource + "/worlds/ity-boulders.yaml --robot " + kSource + "/robot/romie.yaml --sites " +
+                         std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["world"], "ity-boulders");
+  EXPECT_EQ(j["obstacles"], 366);
+  EXPECT_EQ(j["obstacles_by_shape"]["sphere"], 300);
+  EXPECT_EQ(j["robot"]["robot"], "romie");
+  EXPECT_DOUBLE_EQ(j["robot"]["wheel_radius_m"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(j["robot"]["auger"]["stroke_m"].get<double>(), 0.55);
+}
+
+TEST(CliWorld, BadWorldFileIsExitTwoWithFileAndLine) {
+  const std::string path = write_temp("bad_world.yaml", "name: x\nground:\n  size_m: [10, 10]\n  frictoin: 0.5\n");
+  const Result r = romie("world " + path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(path + ":4: ground.frictoin: unknown key"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliWorld, BadRobotFileIsExitTwo) {
+  const std::string params = write_temp("bad_robot.yaml", "urdf: " + kSource + "/robot/romie.urdf\nwheels: {left: [nope], right: [nope]}\n");
+  const Result r = romie("world " + kSource + "/worlds/ity-open.yaml --robot " + params);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(params + ":2: wheels.left: no moving joint 'nope'"), std::string::npos) << r.err;
+}
+
+TEST(CliWorld, LatLonSitesInAPlanarWorldAreBadInput) {
+  const Result r = romie("world " + kSource + "/worlds/test-wall.yaml --sites " + kIty20);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("planar"), std::string::npos) << r.err;
+}
+
+TEST(CliBenchPhysics, PrintsStepsPerSecond) {
+  const Result r = romie("bench-physics --world " + kSource + "/worlds/test-wall.yaml --robot " + kSource + "/robot/romie.yaml --seconds 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["steps"], 200);
+  EXPECT_GT(j["steps_per_s"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(j["sim_seconds"].get<double>(), 2.0);
+  EXPECT_EQ(romie("bench-physics --seconds -1").code, 2);
+  EXPECT_EQ(romie("bench-physics --world /nonexistent.yaml").code, 2);
+}
+
+}  // namespace

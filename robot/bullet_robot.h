@@ -1,0 +1,88 @@
+// One robot in a Bullet world: the RobotDescription built as a btMultiBody (Featherstone, reduced
+// coordinates: wheel and auger joints cannot drift apart under load, and a 4-wheel skid-steer
+// base is a 6-body tree), one collider per body, velocity motors on the wheels and a feed motor
+// on the auger. Owns its Bullet objects and removes them from the world when destroyed.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robot/drive_model.h"
+#include "robot/robot_description.h"
+
+class btMultiBody;
+class btMultiBodyDynamicsWorld;
+class btMultiBodyLinkCollider;
+class btMultiBodyJointMotor;
+class btMultiBodyJointLimitConstraint;
+class btCollisionShape;
+class btCollisionObject;
+
+namespace romie::robot {
+
+// Bullet collision filter of the robot's colliders: bodies that touch the ground use `mask`,
+// the others (the auger) `mask_without_ground`
+struct CollisionFilter {
+  int group = 1;
+  int mask = -1;
+  int mask_without_ground = -1;
+};
+
+// what a collider of the robot stores as its user index: this value minus the body index
+constexpr int kRobotUserIndexBase = -1000;
+
+class BulletRobot final {
+ public:
+  // builds the robot with base_link at `base_link_pose` (world frame) and adds it to `world`;
+  // `step_s` is the physics step (motor impulses are torque x step)
+  BulletRobot(const RobotDescription& description, btMultiBodyDynamicsWorld* world, const Eigen::Isometry3d& base_link_pose,
+              const CollisionFilter& filter, double step_s);
+  ~BulletRobot();
+  BulletRobot(const BulletRobot&) = delete;
+  BulletRobot& operator=(const BulletRobot&) = delete;
+
+  // wheel speed targets (rad/s, positive forward) for the next steps
+  void set_wheel_speeds(const WheelSpeeds& speeds);
+  // auger extension target in [0, stroke], reached at the feed speed
+  void set_auger_target(double extension_m);
+  double auger_extension() const;
+  // put the auger at `extension_m` at once (stationary drilling, no physics stepped)
+  void place_auger(double extension_m);
+  // call before every physics step: updates the auger feed motor
+  void before_step();
+
+  // pose of base_link in the world
+  Eigen::Isometry3d base_link_pose() const;
+  // linear velocity of base_link's origin and angular velocity, world frame
+  Eigen::Vector3d base_linear_velocity() const;
+  Eigen::Vector3d base_angular_velocity() const;
+  // world pose of body i's link frame (for rendering)
+  Eigen::Isometry3d body_link_pose(int body) const;
+  // the world direction of a wheel's spin axis if `collider` is one of the wheels
+  bool wheel_axis(const btCollisionObject* collider, Eigen::Vector3d* axis_world) const;
+  // wheel joint speed of body i (rad/s)
+  double joint_velocity(int body) const;
+
+  const RobotDescription& description() const { return description_; }
+  const std::vector<btCollisionObject*>& colliders() const { return collider_views_; }
+  btMultiBody* multibody() { return body_.get(); }
+
+ private:
+  const RobotDescription& description_;
+  btMultiBodyDynamicsWorld* world_;
+  double step_s_;
+  std::vector<Eigen::Isometry3d> com_in_link_;  // principal-axes centre-of-mass frame of each body
+  std::vector<Eigen::Vector3d> wheel_axis_in_com_;  // per body; zero for bodies that are not wheels
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::unique_ptr<btMultiBody> body_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<btCollisionObject*> collider_views_;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> wheel_motors_;  // left wheels first, then right
+  std::unique_ptr<btMultiBodyJointMotor> auger_motor_;
+  std::unique_ptr<btMultiBodyJointLimitConstraint> auger_limit_;
+  double auger_target_ = 0;
+};
+
+}  // namespace romie::robot

@@ -1,0 +1,88 @@
+// The robot as the simulator needs it, read once from a parameter file (YAML) and the URDF it
+// names: a tree of rigid bodies joined by moving joints (fixed-joint links are merged into their
+// parent body), their collision primitives and inertias, and the drive, lidar and auger
+// parameters. Immutable after loading; a run's state lives elsewhere (robot/bullet_robot.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robot/drive_model.h"
+
+namespace romie::robot {
+
+// one collision primitive, placed in its body's link frame
+struct CollisionPrimitive {
+  enum class Kind { Box, Cylinder, Sphere };
+  Kind kind = Kind::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents; cylinder: radius, length, 0 (axis z); sphere: radius, 0, 0
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  std::string link;                                 // the URDF link it came from
+};
+
+enum class JointKind { Root, Revolute, Prismatic };
+
+// one rigid body: a URDF link with every link fixed to it merged in
+struct Body {
+  std::string name;                  // its URDF link
+  std::vector<std::string> merged;   // links fixed to it (mast, lidar, ...), merged in
+  int parent = -1;                   // index in RobotDescription::bodies; -1 for the root
+  JointKind joint = JointKind::Root;
+  std::string joint_name;
+  Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();  // child link frame in the parent's link frame at q = 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();                 // in the child link frame, unit
+  double lower = 0, upper = 0;       // joint limits (prismatic, revolute); continuous joints have none
+  double max_effort = 0, max_velocity = 0;
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();           // centre of mass in the link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the com, link-frame axes
+  std::vector<CollisionPrimitive> shapes;
+  bool touches_ground = true;        // false for the auger: it drills into the soil
+  double friction = 0.5;
+};
+
+struct LidarParams {
+  std::string link;
+  Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();  // sensor frame in base_link
+  int beams = 360, layers = 1;
+  double fov_deg = 360, vertical_fov_deg = 0, rate_hz = 10, max_range_m = 12, range_noise_m = 0.01;
+};
+
+struct AugerParams {
+  std::string joint;
+  int body = -1;
+  double stroke_m = 0;        // upper - lower limit of the prismatic joint
+  double feed_speed_mps = 0;  // its velocity limit
+};
+
+struct RobotDescription {
+  std::string params_path, urdf_path, name;
+  std::vector<Body> bodies;             // bodies[0] is the base
+  std::string base_link;
+  Eigen::Isometry3d base_in_body = Eigen::Isometry3d::Identity();  // base_link in bodies[0]'s frame
+  struct Wheel {
+    int body = -1;
+    double sign = 1;  // +1 when the joint axis points to +y of base_link (positive speed drives forward)
+  };
+  std::vector<Wheel> left_wheels, right_wheels;
+  DriveGeometry geometry;               // from the wheel joints and collision cylinders
+  DriveLimits limits;                   // from the parameter file and the wheel joints
+  double wheel_max_torque = 0;          // N m, the smallest wheel joint effort limit
+  double wheel_friction = 1.0;
+  LidarParams lidar;
+  AugerParams auger;
+  double total_mass() const;
+  // the body index of a URDF link (merged links map to the body they were merged into), or -1
+  int body_of_link(const std::string& link) const;
+};
+
+// read a robot parameter file and the URDF it names; throws InputError naming the file, line and
+// element on anything malformed or missing
+RobotDescription load_robot(const std::string& params_path);
+
+// the same from a URDF text and parameter text, with `params_path` for messages and relative paths
+RobotDescription load_robot_from_text(const std::string& params_path, const std::string& params_yaml);
+
+}  // namespace romie::robot

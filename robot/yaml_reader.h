@@ -1,0 +1,52 @@
+// Typed reads from YAML with the file and line of every bad field (yaml-cpp marks), so robot,
+// world and scenario files all report errors the same way: "FILE:LINE: key: what is wrong".
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "planner/input_error.h"
+
+namespace romie::yaml {
+
+// a loaded YAML document and the path it came from (for messages and relative paths)
+struct Document {
+  std::string path;
+  YAML::Node root;
+};
+
+// load and parse a YAML file; throws InputError on a missing file or a syntax error
+Document load(const std::string& path);
+
+// 1-based line of a node (0 when the node has no mark, e.g. it is absent)
+int line_of(const YAML::Node& node);
+
+// throws InputError naming `key` at the node's line
+[[noreturn]] void fail(const Document& doc, const YAML::Node& node, const std::string& key, const std::string& message);
+
+// the child `key` of a map node; throws if `node` is not a map or (when required) lacks `key`
+YAML::Node child(const Document& doc, const YAML::Node& map, const std::string& key, bool required);
+
+// a finite number in [lo, hi]; `fallback` when the key is absent and not required
+double number(const Document& doc, const YAML::Node& map, const std::string& key, double fallback, double lo, double hi,
+              bool required = false);
+long integer(const Document& doc, const YAML::Node& map, const std::string& key, long fallback, long lo, long hi,
+             bool required = false);
+bool boolean(const Document& doc, const YAML::Node& map, const std::string& key, bool fallback);
+std::string text(const Document& doc, const YAML::Node& map, const std::string& key, const std::string& fallback,
+                 bool required = false);
+// a sequence of exactly `count` finite numbers (count 0: any non-empty length)
+std::vector<double> numbers(const Document& doc, const YAML::Node& map, const std::string& key, std::size_t count,
+                            bool required);
+std::vector<std::string> texts(const Document& doc, const YAML::Node& map, const std::string& key, bool required);
+
+// keys of `map` not in `known` are errors (a typo must not be silently ignored)
+void reject_unknown_keys(const Document& doc, const YAML::Node& map, const std::vector<std::string>& known,
+                         const std::string& where);
+
+// `relative` resolved against the directory of the document
+std::string resolve_path(const Document& doc, const std::string& relative);
+
+}  // namespace romie::yaml

@@ -1,0 +1,58 @@
+#include "tools/bench_physics.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "robot/robot_description.h"
+#include "sim/physics_world.h"
+#include "sim/world_description.h"
+
+namespace romie::tools {
+
+nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
+  const sim::WorldDescription world = sim::load_world(c.world);
+  const robot::RobotDescription robot = robot::load_robot(c.robot);
+  const Eigen::Vector3d start = world.start.value_or(Eigen::Vector3d::Zero());
+  const std::vector<sim::Obstacle> obstacles = sim::place_obstacles(world, {start.head<2>()});
+  sim::PhysicsSettings settings;
+  settings.step_s = c.step_s;
+  settings.solver_iterations = c.solver_iterations;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::PhysicsWorld physics(world, obstacles, robot, start, settings);
+  const auto t1 = std::chrono::steady_clock::now();
+  const long steps = std::lround(c.sim_seconds / physics.clock().step_s());
+  double distance = 0;
+  Eigen::Vector3d last = physics.base_state().position;
+  for (long i = 0; i < steps; ++i) {
+    // a weaving course at near top speed: straight runs, arcs both ways, a turn on the spot
+    const double t = physics.clock().now_s();
+    const double phase = std::fmod(t, 60.0);
+    if (phase < 50)
+      physics.command({robot.limits.max_speed * 0.9, 0.4 * std::sin(t / 4.0)});
+    else
+      physics.command({0, 0.6});
+    physics.step();
+    const Eigen::Vector3d p = physics.base_state().position;
+    distance += (p - last).head<2>().norm();
+    last = p;
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  const double build_s = std::chrono::duration<double>(t1 - t0).count();
+  const double wall_s = std::chrono::duration<double>(t2 - t1).count();
+  return {{"world", world.name},
+          {"obstacles", obstacles.size()},
+          {"step_s", physics.clock().step_s()},
+          {"solver_iterations", c.solver_iterations},
+          {"steps", steps},
+          {"sim_seconds", physics.clock().now_s()},
+          {"build_wall_s", build_s},
+          {"wall_s", wall_s},
+          {"steps_per_s", steps / wall_s},
+          {"real_time_factor", physics.clock().now_s() / wall_s},
+          {"distance_m", distance},
+          {"collisions", physics.contacts().collisions()},
+          {"min_clearance_m", physics.contacts().min_clearance_m()}};
+}
+
+}  // namespace romie::tools
