@@ -56,10 +56,12 @@ class PointGrid {
   Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const {
     return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_))};
   }
-  static std::int64_t key(const Eigen::Vector2i& c) { return (static_cast<std::int64_t>(c.x()) << 32) ^ static_cast<std::uint32_t>(c.y()); }
+  static std::uint64_t key(const Eigen::Vector2i& c) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x())) << 32) | static_cast<std::uint32_t>(c.y());
+  }
   const std::vector<Eigen::Vector2d>& points_;
   double cell_;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
 Obstacle draw_shape(const ObstacleField& f, std::mt19937_64& rng) {
