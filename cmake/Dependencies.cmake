@@ -40,3 +40,10 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom console_bridge tinyxm
 add_library(romie_dep_urdfdom INTERFACE)
 target_link_libraries(romie_dep_urdfdom INTERFACE PkgConfig::URDFDOM)
 add_library(urdfdom::urdfdom ALIAS romie_dep_urdfdom)
+
+# Mapping: OctoMap's own CMake package (targets octomap, octomath)
+find_package(octomap 1.9 REQUIRED CONFIG)
+add_library(romie_dep_octomap INTERFACE)
+target_include_directories(romie_dep_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(romie_dep_octomap INTERFACE ${OCTOMAP_LIBRARIES})
+add_library(octomap::octomap ALIAS romie_dep_octomap)

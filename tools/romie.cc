@@ -1,9 +1,14 @@
 // The `romie` command line: the contract scripts and CI rely on (see DESIGN.md).
 // Exit codes: 0 success; 1 the mission failed or an expectation did not hold; 2 bad input or
 // usage; 3 internal error.
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +22,10 @@
 #include "tools/bench_physics.h"
 #include "tools/bench_plan.h"
 #include "tools/plan_output.h"
+#include "tools/run_output.h"
 #include "tools/world_summary.h"
+#include "sim/mission.h"
+#include "sim/scenario.h"
 
 namespace {
 
@@ -126,6 +134,30 @@ int run_bench_physics(const tools::PhysicsBenchConfig& c) {
   return 0;
 }
 
+struct RunArgs {
+  std::string scenario, out;
+  std::optional<std::uint64_t> seed;
+  bool no_render = false;
+};
+
+int run_scenario(const RunArgs& a) {
+  const sim::Scenario scenario = sim::load_scenario(a.scenario);
+  const std::uint64_t seed = a.seed.value_or(scenario.seed);
+  const std::string out = a.out.empty() ? "out/" + scenario.name : a.out;
+  const bool tty = isatty(STDERR_FILENO);
+  auto progress = [&](const sim::Progress& p) {
+    std::fprintf(stderr, "\rromie run %s: sites %d/%d, simulated %.0f s, %.0fx real time   ", scenario.name.c_str(), p.done, p.total,
+                 p.sim_time_s, p.wall_time_s > 0 ? p.sim_time_s / p.wall_time_s : 0.0);
+    std::fflush(stderr);
+  };
+  const sim::RunRecord run = sim::run_mission(scenario, seed, tty ? std::function<void(const sim::Progress&)>(progress) : nullptr);
+  if (tty) std::fprintf(stderr, "\n");
+  tools::write_run(out, scenario, run);
+  if (!a.no_render) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";
+  std::cout << run.metrics.dump() << std::endl;
+  return run.completed ? 0 : 1;
+}
+
 int list_solvers() {
   for (const auto& s : planner::solvers()) {
     std::cout << s.name;
@@ -178,6 +210,13 @@ int main(int argc, char** argv) {
   w->add_option("--robot", world.robot, "robot parameter file (e.g. robot/romie.yaml) to check too");
   w->add_option("--sites", world.sites, "sites whose keep-out the generated obstacles respect");
 
+  RunArgs run;
+  auto* r = app.add_subcommand("run", "run a mission scenario headlessly; writes metrics.json, events.jsonl, trajectory.csv, route.geojson");
+  r->add_option("SCENARIO", run.scenario, "scenario file (scenarios/*.yaml)")->required();
+  r->add_option("--out", run.out, "run directory (default: out/<scenario name>)");
+  r->add_option("--seed", run.seed, "random seed (default: the scenario's)");
+  r->add_flag("--no-render", run.no_render, "write no rendered frames");
+
   tools::PhysicsBenchConfig physics;
   auto* bp = app.add_subcommand("bench-physics", "physics steps per wall second, robot driving through a world (prints JSON)");
   bp->add_option("--world", physics.world, "world file")->capture_default_str();
@@ -200,6 +239,7 @@ int main(int argc, char** argv) {
     if (*p) return run_plan(plan);
     if (*b) return run_bench_plan(bench);
     if (*w) return run_world(world);
+    if (*r) return run_scenario(run);
     if (*bp) return run_bench_physics(physics);
     return list_solvers();
   } catch (const InputError& e) {
