@@ -22,8 +22,11 @@ drive:
 lidar:
   link: lidar_link
   beams: 360             # per layer, over the field of view
-  layers: 1
-  vertical_fov_deg: 0
+  # 4 of the sensor's 16 rings: -15, -10, -5 and 0 degrees. The level ring alone, 0.75 m up,
+  # misses every boulder lower than that (most of them: measured 25 collisions and 5 sites
+  # given up in scenarios/boulder-field.yaml, against none with the tilted rings).
+  layers: 4
+  vertical_fov_deg: 15
   fov_deg: 360
   rate_hz: 10
   max_range_m: 12

@@ -8,12 +8,17 @@ add_executable(romie_tests
   planner/solvers_test.cc
   robot/drive_model_test.cc
   robot/robot_description_test.cc
+  sim/grid_planner_test.cc
+  sim/lidar_test.cc
+  sim/mission_test.cc
+  sim/occupancy_map_test.cc
+  sim/path_follower_test.cc
   sim/physics_world_test.cc
   sim/world_file_test.cc
   tools/cli_test.cc
 )
 target_include_directories(romie_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools GTest::gtest_main)
+target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools octomap::octomap GTest::gtest_main)
 target_compile_definitions(romie_tests PRIVATE
   ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ROMIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

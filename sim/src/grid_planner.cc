@@ -40,6 +40,45 @@ Eigen::Vector2i nearest_free(const LocalGrid& grid, const Eigen::Vector2i& c, in
   return best;
 }
 
+// where the segment start -> goal leaves the window, one cell inside its border
+Eigen::Vector2d border_point(const LocalGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  const double half = 0.5 * grid.side() * grid.settings().resolution_m - grid.settings().resolution_m;
+  const Eigen::Vector2d lo = grid.centre().array() - half, hi = grid.centre().array() + half;
+  const Eigen::Vector2d d = goal - start;
+  double t = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] > 1e-12) t = std::min(t, (hi[k] - start[k]) / d[k]);
+    if (d[k] < -1e-12) t = std::min(t, (lo[k] - start[k]) / d[k]);
+  }
+  return start + std::max(0.0, t) * d;
+}
+
+// true if the straight segment a -> b crosses no lethal cell
+bool segment_clear(const LocalGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double step = 0.5 * grid.settings().resolution_m;
+  const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  for (int k = 0; k <= samples; ++k) {
+    const Eigen::Vector2i c = grid.cell_of(a + (b - a) * (static_cast<double>(k) / samples));
+    if (!grid.contains(c) || grid.lethal(c)) return false;
+  }
+  return true;
+}
+
+// string pulling: from each kept point, jump to the farthest later point in straight view, so
+// open ground gives straight lines rather than the grid's 45-degree staircase
+std::vector<Eigen::Vector2d> shortcut(const LocalGrid& grid, const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() <= 2) return path;
+  std::vector<Eigen::Vector2d> out{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = path.size() - 1;
+    while (j > i + 1 && !segment_clear(grid, path[i], path[j])) --j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
 }  // namespace
 
 GridPlanner::GridPlanner(int side)
@@ -51,6 +90,7 @@ GridPlanner::GridPlanner(int side)
 
 GridPath GridPlanner::plan(const LocalGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   GridPath out;
+  bool via_border = false;
   const int n = grid.side();
   if (n != side_) return out;  // sized for another grid
   Eigen::Vector2i s = grid.cell_of(start);
@@ -63,14 +103,21 @@ GridPath GridPlanner::plan(const LocalGrid& grid, const Eigen::Vector2d& start, 
     }
   }
   const Eigen::Vector2i goal_cell = grid.cell_of(goal);
-  const bool goal_inside = grid.contains(goal_cell);
+  bool goal_inside = grid.contains(goal_cell);
+  Eigen::Vector2i target = goal_cell;
+  if (!goal_inside) {
+    // a far goal: aim where the straight line to it leaves the window, if the robot can stand
+    // there; otherwise search for the best way out through the border
+    const Eigen::Vector2d border = border_point(grid, start, goal);
+    const Eigen::Vector2i b = grid.cell_of(border);
+    if (grid.contains(b) && !grid.lethal(b)) target = b, goal_inside = true, via_border = true;
+  }
   // a goal the robot cannot stand on (in a sensed obstacle or too close to one) fails loudly
   // rather than "succeeding" nearby
-  if (goal_inside && grid.lethal(goal_cell)) {
+  if (goal_inside && !via_border && grid.lethal(goal_cell)) {
     out.status = PlanStatus::GoalBlocked;
     return out;
   }
-  const Eigen::Vector2i target = goal_cell;
   const double res = grid.settings().resolution_m;
   const Eigen::Vector2d goal_in_cells = (goal - grid.centre_of({0, 0})) / res;
   // heuristic in cells: octile to the target inside the window; straight-line to the goal outside
@@ -128,10 +175,10 @@ GridPath GridPlanner::plan(const LocalGrid& grid, const Eigen::Vector2d& start, 
   }
   std::vector<Eigen::Vector2d> reversed;
   for (int i = reached; i >= 0; i = parent_[i]) reversed.push_back(grid.centre_of({i % n, i / n}));
-  out.points.assign(reversed.rbegin(), reversed.rend());
+  out.points = shortcut(grid, std::vector<Eigen::Vector2d>(reversed.rbegin(), reversed.rend()));
   out.points.push_back(goal);
   out.cost = g_[reached] * res;
-  out.reaches_goal = goal_inside;
+  out.reaches_goal = goal_inside && !via_border;
   out.status = PlanStatus::Found;
   return out;
 }

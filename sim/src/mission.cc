@@ -264,12 +264,14 @@ class MissionRun {
     const double leg_start = now();
     const Eigen::Vector2d from = physics_->base_state().position.head<2>();
     const double timeout = m.leg_timeout_base_s + m.leg_timeout_factor * (goal - from).norm() / v_max_;
-    double best = (goal - from).norm(), last_progress = now(), no_path_since = -1;
+    const double distance = (goal - from).norm();
+    double last_progress = now(), no_path_since = -1;
+    Eigen::Vector2d checkpoint = from;
     int recoveries = 0;
     double next_plan = now();
     bool have_path = false;
     follower_.set_path({});
-    if (site >= 0) event("leg_start", {{"site", site}, {"distance_m", best}});
+    if (site >= 0) event("leg_start", {{"site", site}, {"distance_m", distance}});
     while (true) {
       if (now() >= m.time_cap_s) return LegEnd::TimeCap;
       if (now() - leg_start > timeout) {
@@ -329,7 +331,10 @@ class MissionRun {
             cmd = {0, 0.4};  // no way known: turn on the spot and look around
         }
         physics_->command(cmd);
-        if (d < best - m.stuck_progress_m) best = d, last_progress = now();
+        // progress as Nav2's progress checker sees it: the robot must move stuck_progress_m from
+        // where it last did within stuck_window_s (going round an obstacle may take it away
+        // from the site for a while; that is progress too)
+        if ((xy - checkpoint).norm() >= m.stuck_progress_m) checkpoint = xy, last_progress = now();
         if (now() - last_progress > m.stuck_window_s) {
           if (recoveries >= m.max_recoveries) {
             *reason = "stuck: no progress after " + std::to_string(recoveries) + " recoveries";
@@ -339,12 +344,14 @@ class MissionRun {
           ++recoveries;
           ++recoveries_total_;
           event("stuck", {{"site", site}, {"distance_m", d}});
-          // back off, turn a quarter (alternating sides), and plan afresh
-          event("recovery", {{"site", site}, {"attempt", recoveries}});
-          hold_commanding({-0.3, 0}, 2.0);
-          hold_commanding({0, recoveries % 2 ? 0.6 : -0.6}, 2.6);
+          // back off if the map shows room behind, then plan afresh (turning is the follower's job)
+          const double c = std::cos(b.yaw), sn = std::sin(b.yaw);
+          const Eigen::Vector2i behind = grid_.cell_of(xy - 1.4 * Eigen::Vector2d(c, sn));
+          const bool room = grid_.contains(behind) && !grid_.lethal(behind);
+          event("recovery", {{"site", site}, {"attempt", recoveries}, {"backed_up", room}});
+          if (room) hold_commanding({-0.3, 0}, 2.0);
           have_path = false;
-          best = (goal - physics_->base_state().position.head<2>()).norm();
+          checkpoint = physics_->base_state().position.head<2>();
           last_progress = now();
           continue;
         }
@@ -380,6 +387,7 @@ class MissionRun {
         {"lidar_scans", scans_},
         {"map_insertions", map_.insertions()},
         {"physics_steps", physics_->clock().steps()},
+        {"driving_time_s", static_cast<double>(physics_->clock().steps()) * physics_->clock().step_s()},  // the rest is drilling
         {"obstacles", obstacles_.size()},
         {"wall_time_s", wall_s},
         {"real_time_factor", wall_s > 0 ? sim / wall_s : 0.0},

@@ -12,7 +12,8 @@ OccupancyMap::OccupancyMap(const MappingSettings& settings)
 OccupancyMap::~OccupancyMap() = default;
 
 bool OccupancyMap::occupied(const Eigen::Vector3d& p) const {
-  const octomap::OcTreeNode* n = tree_->search(p.x(), p.y(), p.z());
+  // through a float point, as the inserted clouds are: a point on a cell boundary then keys the same way
+  const octomap::OcTreeNode* n = tree_->search(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
   return n && tree_->isNodeOccupied(n);
 }
 

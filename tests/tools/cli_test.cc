@@ -211,3 +211,56 @@ TEST(CliBenchPhysics, PrintsStepsPerSecond) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRun, WritesTheRunDirectory) {
+  const std::string out = ::testing::TempDir() + "/cli_run_blocked";
+  const Result r = romie("run " + kSource + "/scenarios/blocked-site.yaml --no-render --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto m = nlohmann::json::parse(slurp(out + "/metrics.json"));
+  for (const char* key : {"scenario", "seed", "completed", "end_reason", "time_to_complete_s", "drill_stops", "sites_total", "sites_skipped",
+                          "distance_driven_m", "planned_length_m", "collisions", "min_clearance_m", "replans", "wall_time_s", "real_time_factor"})
+    EXPECT_TRUE(m.contains(key)) << key;
+  EXPECT_EQ(m["scenario"], "blocked-site");
+  EXPECT_EQ(m["sites_total"], 6);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["drill_stops"], m["drill_stops"]);
+  std::istringstream events(slurp(out + "/events.jsonl"));
+  std::string line;
+  int lines = 0, skips = 0;
+  while (std::getline(events, line)) {
+    const auto e = nlohmann::json::parse(line);
+    EXPECT_TRUE(e.contains("t") && e.contains("type")) << line;
+    skips += e["type"] == "skip";
+    ++lines;
+  }
+  EXPECT_GT(lines, 10);
+  EXPECT_EQ(skips, 1);
+  EXPECT_EQ(slurp(out + "/trajectory.csv").substr(0, 12), "t,x,y,yaw,v\n");
+  const auto route = nlohmann::json::parse(slurp(out + "/route.geojson"));
+  EXPECT_EQ(route["type"], "FeatureCollection");
+  EXPECT_EQ(route["features"][0]["geometry"]["type"], "LineString");
+  EXPECT_EQ(route["features"][0]["geometry"]["coordinates"].size(), 6u);  // the planned order through the six sites
+}
+
+TEST(CliRun, SeedOptionAndBadScenario) {
+  const std::string out = ::testing::TempDir() + "/cli_run_seed";
+  const Result r = romie("run " + kSource + "/scenarios/wall-detour.yaml --no-render --seed 42 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(out + "/metrics.json"))["seed"], 42);
+  const std::string bad = write_temp("bad_scenario.yaml", "name: x\nworld: nowhere.yaml\n");
+  const Result b = romie("run " + bad + " --no-render --out " + ::testing::TempDir() + "/cli_run_bad");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("nowhere.yaml"), std::string::npos) << b.err;
+}
+
+TEST(CliRun, AnUncompletedMissionExitsOne) {
+  const std::string scenario = write_temp("capped.yaml", "name: capped\nworld: " + kSource + "/worlds/test-wall.yaml\nrobot: " + kSource +
+                                                             "/robot/romie.yaml\nsites: " + kSource +
+                                                             "/scenarios/wall-detour.sites.csv\nmission: {time_cap_s: 5, drill_time_s: 1}\n");
+  const Result r = romie("run " + scenario + " --no-render --out " + ::testing::TempDir() + "/cli_run_capped");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["end_reason"], "time_cap");
+}
+
+}  // namespace

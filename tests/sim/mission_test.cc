@@ -1,0 +1,152 @@
+#include "sim/mission.h"
+
+#include <gtest/gtest.h>
+
+#include "planner/input_error.h"
+#include "temp_files.h"
+
+namespace romie::sim {
+namespace {
+
+const std::string kScenarios = ROMIE_SOURCE_DIR "/scenarios";
+
+int count(const RunRecord& r, const std::string& type) {
+  int n = 0;
+  for (const auto& e : r.events) n += e["type"] == type;
+  return n;
+}
+
+nlohmann::json without_wall_times(nlohmann::json m) {
+  for (const char* k : {"wall_time_s", "real_time_factor", "wall_time_breakdown_s"}) m.erase(k);
+  return m;
+}
+
+TEST(Mission, ABlockedSiteIsSkippedWithItsReasonAndTheRestDrilled) {
+  const Scenario s = load_scenario(kScenarios + "/blocked-site.yaml");
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.metrics["drill_stops"], 5);
+  EXPECT_EQ(r.metrics["sites_skipped"], 1);
+  ASSERT_EQ(r.metrics["skipped"].size(), 1u);
+  EXPECT_EQ(r.metrics["skipped"][0]["site"], 3);
+  EXPECT_FALSE(r.metrics["skipped"][0]["reason"].get<std::string>().empty());
+  EXPECT_EQ(r.metrics["collisions"], 0);
+  EXPECT_GE(r.metrics["replans"].get<int>(), 1);
+  EXPECT_EQ(count(r, "skip"), 1);
+  EXPECT_GE(count(r, "replan"), 1);
+  EXPECT_EQ(count(r, "drill_start"), 5);
+  EXPECT_EQ(count(r, "drill_end"), 5);
+  // every other site drilled, none twice
+  std::vector<int> drilled;
+  for (const SiteRecord& site : r.sites)
+    if (site.outcome == SiteOutcome::Drilled) drilled.push_back(site.site);
+  std::sort(drilled.begin(), drilled.end());
+  EXPECT_EQ(drilled, (std::vector<int>{0, 1, 2, 4, 5}));
+  // drilling is stationary: the stepped time plus the drill holds is the whole time
+  const double holds = 5 * (60 + 2 * s.robot.auger.stroke_m / s.robot.auger.feed_speed_mps);
+  EXPECT_NEAR(r.metrics["driving_time_s"].get<double>() + holds, r.metrics["time_to_complete_s"].get<double>(), 1.0);
+}
+
+TEST(Mission, SameScenarioAndSeedGiveIdenticalRuns) {
+  const Scenario s = load_scenario(kScenarios + "/blocked-site.yaml");
+  const RunRecord a = run_mission(s, 5), b = run_mission(s, 5);
+  EXPECT_EQ(without_wall_times(a.metrics), without_wall_times(b.metrics));
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i], b.events[i]) << i;
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  EXPECT_EQ(a.trajectory.back().x, b.trajectory.back().x);
+  // another seed is another run (lidar noise), with the same outcome
+  const RunRecord c = run_mission(s, 6);
+  EXPECT_NE(a.trajectory.back().x, c.trajectory.back().x);
+  EXPECT_EQ(c.metrics["drill_stops"], 5);
+}
+
+TEST(Mission, GoesRoundAWall) {
+  const Scenario s = load_scenario(kScenarios + "/wall-detour.yaml");
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.metrics["drill_stops"], 2);
+  EXPECT_EQ(r.metrics["collisions"], 0);
+  EXPECT_GT(r.metrics["distance_driven_m"].get<double>(), 25.0);  // 20 m straight through the wall
+  EXPECT_GT(r.metrics["min_clearance_m"].get<double>(), 0.2);
+}
+
+TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
+  testing::TempDir dir;
+  std::string text = testing::read_file(kScenarios + "/wall-detour.yaml");
+  text.replace(text.find("time_cap_s: 1200"), 16, "time_cap_s: 20");
+  text.replace(text.find("../worlds"), 9, ROMIE_SOURCE_DIR "/worlds");
+  text.replace(text.find("../robot"), 8, ROMIE_SOURCE_DIR "/robot");
+  text.replace(text.find("wall-detour.sites.csv"), 21, kScenarios + "/wall-detour.sites.csv");
+  const Scenario s = load_scenario(dir.write("capped.yaml", text));
+  const RunRecord r = run_mission(s, 1);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.metrics["end_reason"], "time_cap");
+  EXPECT_LE(r.metrics["time_to_complete_s"].get<double>(), 20.0 + 1e-9 + 40);  // the first drill (40 s) may end past it
+}
+
+TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
+  testing::TempDir dir;
+  const std::string head = std::string("name: t\nworld: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
+                           "/robot/romie.yaml\nsites: " + kScenarios + "/wall-detour.sites.csv\n";
+  struct Case {
+    std::string tail, expect;
+    int line;
+  };
+  const std::vector<Case> cases = {
+      {"planner: {solver: NOPE}\n", "unknown solver", 5},
+      {"planner: {objective: sideways}\n", "planner.objective", 5},
+      {"planner: {start_site: 7}\n", "start_site", 5},
+      {"mission:\n  drill_time_s: -3\n", "drill_time_s", 6},
+      {"mission:\n  drilltime: 3\n", "unknown key", 6},
+      {"sensing: {lidar_layers: 3, lidar_vertical_fov_deg: 0}\n", "vertical field of view", 5},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir.write("s.yaml", head + c.tail);
+    try {
+      load_scenario(path);
+      ADD_FAILURE() << c.tail;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_EQ(e.where(), path);
+    }
+  }
+  // lat/lon sites on a planar world
+  const std::string geo = dir.write("g.yaml", std::string("world: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
+                                                  "/robot/romie.yaml\nsites: " + ROMIE_DATA_DIR + "/ity/ity_20.csv\n");
+  EXPECT_THROW(load_scenario(geo), InputError);
+}
+
+// the targets of the Ity scenarios: a few minutes of simulated driving each, about a minute of
+// wall time in a Release build (the sanitizer run leaves them out: ctest -E Long)
+TEST(MissionLong, Ity20OpenDrillsEverySite) {
+  const Scenario s = load_scenario(kScenarios + "/ity-20-open.yaml");
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.metrics["drill_stops"], 20);
+  EXPECT_EQ(r.metrics["collisions"], 0);
+  EXPECT_EQ(r.metrics["sites_skipped"], 0);
+  // the robot drives about the planned route: not much longer, never shorter than its straight legs allow
+  EXPECT_LT(r.metrics["distance_driven_m"].get<double>(), 1.05 * r.metrics["planned_length_m"].get<double>());
+}
+
+TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
+  const Scenario s = load_scenario(kScenarios + "/ity-20-boulders.yaml");
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.metrics["drill_stops"], 20);
+  EXPECT_EQ(r.metrics["collisions"], 0);
+  EXPECT_EQ(r.metrics["sites_skipped"], 0);
+}
+
+TEST(MissionLong, DenseBoulderFieldWithoutCollision) {
+  const Scenario s = load_scenario(kScenarios + "/boulder-field.yaml");
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.metrics["drill_stops"], 7);
+  EXPECT_EQ(r.metrics["collisions"], 0);
+}
+
+}  // namespace
+}  // namespace romie::sim
