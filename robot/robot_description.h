@@ -4,6 +4,7 @@
 // parameters. Immutable after loading; a run's state lives elsewhere (robot/bullet_robot.h).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,13 @@ struct AugerParams {
   double feed_speed_mps = 0;  // its velocity limit
 };
 
+// the robot's horizontal extent in base_link's frame at zero joint positions (collision shapes)
+struct Footprint {
+  double front = 0, rear = 0, left = 0, right = 0;  // rear and right are negative
+  double half_width() const { return std::max(left, -right); }
+  double circumscribed_radius = 0;                 // farthest point from base_link's z axis
+};
+
 struct RobotDescription {
   std::string params_path, urdf_path, name;
   std::vector<Body> bodies;             // bodies[0] is the base
@@ -73,6 +81,7 @@ struct RobotDescription {
   double wheel_friction = 1.0;
   LidarParams lidar;
   AugerParams auger;
+  Footprint footprint;
   double total_mass() const;
   // the body index of a URDF link (merged links map to the body they were merged into), or -1
   int body_of_link(const std::string& link) const;

@@ -19,8 +19,8 @@ struct GridSettings {
   double size_m = 24;          // window side, centred on the robot
   double resolution_m = 0.2;
   double z_min_m = 0.05, z_max_m = 1.2;  // the robot's body: ground clearance to mast top
-  double lethal_radius_m = 0.75;         // inscribed half-width 0.58 m + margin
-  double inflation_radius_m = 1.6;       // costs fall to zero here
+  double lethal_radius_m = 0.75;         // scenarios set the robot's half-width + 0.15 m (ROMIE: 0.73 m)
+  double inflation_radius_m = 1.6;       // costs fall to zero here (at least the circumscribed radius + 0.5 m)
   double inflation_weight = 4.0;         // extra cost per metre at the lethal edge
 };
 

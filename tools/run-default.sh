@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# The main job on the bundled default: plan the 100 real Ity sites with the default solver and
-# print the route (JSON on stdout; the route also goes to out/ity_100.geojson and .csv).
+# The main job on the bundled default: run the ity-20-boulders mission (20 real Ity sites among
+# boulders and equipment) headlessly and write its run directory out/ity-20-boulders/
+# (metrics.json, events.jsonl, trajectory.csv, route.geojson); the metrics are printed too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
-mkdir -p out
-./build/tools/romie plan data/ity/ity_100.csv --out out/ity_100.csv >/dev/null
-./build/tools/romie plan data/ity/ity_100.csv --out out/ity_100.geojson
+./build/tools/romie run scenarios/ity-20-boulders.yaml --no-render --out out/ity-20-boulders

@@ -127,6 +127,33 @@ void read_auger(const Context& c, const YAML::Node& node, RobotDescription* r) {
   r->bodies[a.body].touches_ground = false;  // it drills into the soil
 }
 
+// corners of each collision primitive's bounding box, in base_link's frame at zero joint positions
+Footprint compute_footprint(const RobotDescription& r) {
+  Footprint f;
+  std::vector<Eigen::Isometry3d> body_in_base(r.bodies.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < r.bodies.size(); ++i) {
+    const Body& b = r.bodies[i];
+    body_in_base[i] = b.parent < 0 ? r.base_in_body.inverse() : body_in_base[b.parent] * b.joint_origin;
+  }
+  for (std::size_t i = 0; i < r.bodies.size(); ++i)
+    for (const CollisionPrimitive& p : r.bodies[i].shapes) {
+      Eigen::Vector3d half = Eigen::Vector3d::Zero();
+      switch (p.kind) {
+        case CollisionPrimitive::Kind::Box: half = 0.5 * p.size; break;
+        case CollisionPrimitive::Kind::Cylinder: half = Eigen::Vector3d(p.size.x(), p.size.x(), 0.5 * p.size.y()); break;
+        case CollisionPrimitive::Kind::Sphere: half = Eigen::Vector3d::Constant(p.size.x()); break;
+      }
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d corner((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
+        const Eigen::Vector3d q = body_in_base[i] * p.origin * corner;
+        f.front = std::max(f.front, q.x()), f.rear = std::min(f.rear, q.x());
+        f.left = std::max(f.left, q.y()), f.right = std::min(f.right, q.y());
+        f.circumscribed_radius = std::max(f.circumscribed_radius, std::hypot(q.x(), q.y()));
+      }
+    }
+  return f;
+}
+
 RobotDescription build(const yaml::Document& doc) {
   yaml::reject_unknown_keys(doc, doc.root, {"urdf", "base_link", "body_friction", "wheels", "drive", "lidar", "auger"}, "");
   RobotDescription r;
@@ -147,6 +174,7 @@ RobotDescription build(const yaml::Document& doc) {
   read_drive(c, yaml::child(doc, doc.root, "drive", true), &r);
   read_lidar(c, yaml::child(doc, doc.root, "lidar", true), &r);
   read_auger(c, yaml::child(doc, doc.root, "auger", true), &r);
+  r.footprint = compute_footprint(r);
   return r;
 }
 

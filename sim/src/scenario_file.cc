@@ -70,6 +70,9 @@ Scenario load_scenario(const std::string& path) {
     l.max_range_m = yaml::number(doc, sensing, "lidar_range_m", l.max_range_m, 1, 200);
     if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
   }
+  // the map is inflated by the robot's own half-width (plus a margin for the controller's error)
+  s.grid.lethal_radius_m = s.robot.footprint.half_width() + 0.15;
+  s.grid.inflation_radius_m = std::max(s.grid.inflation_radius_m, s.robot.footprint.circumscribed_radius + 0.5);
   const YAML::Node nav = yaml::child(doc, doc.root, "navigation", false);
   if (nav.IsDefined()) {
     yaml::reject_unknown_keys(doc, nav, {"grid_size_m", "grid_resolution_m", "lethal_radius_m", "inflation_radius_m"}, "navigation");

@@ -1,6 +1,7 @@
 #include "robot/robot_description.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -37,6 +38,11 @@ TEST(RobotDescription, ReadsRomieFromItsUrdfAndParameters) {
   EXPECT_DOUBLE_EQ(r.auger.stroke_m, 0.55);
   EXPECT_DOUBLE_EQ(r.auger.feed_speed_mps, 0.1);
   EXPECT_FALSE(r.bodies[r.auger.body].touches_ground);
+  // wheels' outer faces at 0.50 + 0.08 m, chassis front at 0.60 m, auger's back at -0.81 m
+  EXPECT_NEAR(r.footprint.half_width(), 0.58, 1e-6);  // rpy 1.5707963 is pi/2 to 3e-8
+  EXPECT_NEAR(r.footprint.front, 0.60, 1e-9);
+  EXPECT_NEAR(r.footprint.rear, -0.81, 1e-9);
+  EXPECT_NEAR(r.footprint.circumscribed_radius, std::hypot(0.60, 0.58), 1e-6);  // the wheels' outer corners
 }
 
 TEST(RobotDescription, MergedInertiaUsesTheParallelAxisTheorem) {

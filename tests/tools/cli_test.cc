@@ -264,3 +264,19 @@ TEST(CliRun, AnUncompletedMissionExitsOne) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliRun, TwoProcessesWithTheSameSeedWriteTheSameRun) {
+  const std::string a = ::testing::TempDir() + "/cli_run_twice_a", b = ::testing::TempDir() + "/cli_run_twice_b";
+  ASSERT_EQ(romie("run " + kSource + "/scenarios/blocked-site.yaml --no-render --out " + a).code, 0);
+  ASSERT_EQ(romie("run " + kSource + "/scenarios/blocked-site.yaml --no-render --out " + b).code, 0);
+  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
+  EXPECT_EQ(slurp(a + "/trajectory.csv"), slurp(b + "/trajectory.csv"));
+  auto ma = nlohmann::json::parse(slurp(a + "/metrics.json")), mb = nlohmann::json::parse(slurp(b + "/metrics.json"));
+  for (auto* m : {&ma, &mb})
+    for (const char* k : {"wall_time_s", "real_time_factor", "wall_time_breakdown_s"}) m->erase(k);
+  EXPECT_EQ(ma, mb);
+}
+
+}  // namespace
