@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
-# The mapping and rendering libraries (OctoMap, OSMesa, libpng) join this list with the issue
+# The rendering libraries (OSMesa, libpng) join this list with the issue
 # that first uses them.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkgconf
   libgeographiclib-dev liblemon-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libeigen3-dev
-  libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
+  libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev liboctomap-dev
   libgtest-dev
 )
 missing=()

@@ -329,6 +329,12 @@ class MissionRun {
                                     s_.robot.limits.max_yaw_rate);
           else
             cmd = {0, 0.4};  // no way known: turn on the spot and look around
+          // turning on the spot sweeps the circumscribed circle (the wheels' outer corners): with a
+          // mapped obstacle inside it, back off first if there is room behind, else wait
+          if (cmd.v == 0 && cmd.omega != 0 && clearance < s_.robot.footprint.circumscribed_radius + 0.1) {
+            const Eigen::Vector2i behind = grid_.cell_of(xy - 1.2 * Eigen::Vector2d(std::cos(b.yaw), std::sin(b.yaw)));
+            cmd = grid_.contains(behind) && !grid_.lethal(behind) ? robot::Twist{-0.2, 0} : robot::Twist{};
+          }
         }
         physics_->command(cmd);
         // progress as Nav2's progress checker sees it: the robot must move stuck_progress_m from

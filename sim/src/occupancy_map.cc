@@ -18,12 +18,10 @@ bool OccupancyMap::occupied(const Eigen::Vector3d& p) const {
 }
 
 bool OccupancyMap::offer(const LidarScan& scan, const Eigen::Isometry3d& sensor_pose) {
-  bool news = false;
+  int fresh = 0;
   for (const LidarReturn& r : scan.returns)
-    if (r.obstacle && r.point.z() >= settings_.min_obstacle_z_m && !occupied(r.point)) {
-      news = true;
-      break;
-    }
+    if (r.obstacle && r.point.z() >= settings_.min_obstacle_z_m && !occupied(r.point) && ++fresh >= settings_.min_new_cells) break;
+  const bool news = fresh >= settings_.min_new_cells || (!any_ && fresh > 0);
   if (!news && any_) {
     const double travel = (sensor_pose.translation() - last_pose_.translation()).norm();
     const double turn = Eigen::AngleAxisd(last_pose_.linear().transpose() * sensor_pose.linear()).angle();

@@ -51,10 +51,15 @@ TEST(OccupancyMap, TheSameScanFromTheSamePlaceIsNotInsertedAgain) {
   LidarScan moved = scan;
   moved.origin.x() = -1.5;
   EXPECT_TRUE(map.offer(moved, Eigen::Isometry3d(Eigen::Translation3d(moved.origin))));
-  // a new obstacle cell is inserted at once
+  // one or two returns in new cells are range noise at a cell edge: not inserted ...
   LidarScan more = moved;
-  more.returns[0].point = {5.0, 3.5, 0.75};
+  more.returns[0].point = {5.05, 3.55, 0.75};
+  more.returns[1].point = {5.05, 3.65, 0.75};
+  EXPECT_FALSE(map.offer(more, Eigen::Isometry3d(Eigen::Translation3d(more.origin))));
+  // ... three are an obstacle coming into view: inserted at once
+  more.returns[2].point = {5.05, 3.75, 0.75};
   EXPECT_TRUE(map.offer(more, Eigen::Isometry3d(Eigen::Translation3d(more.origin))));
+  EXPECT_TRUE(map.occupied({5.05, 3.75, 0.75}));
   EXPECT_EQ(map.insertions(), 3);
 }
 
