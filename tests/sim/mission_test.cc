@@ -1,5 +1,7 @@
 #include "sim/mission.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "planner/input_error.h"
@@ -146,6 +148,38 @@ TEST(MissionLong, DenseBoulderFieldWithoutCollision) {
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics["drill_stops"], 7);
   EXPECT_EQ(r.metrics["collisions"], 0);
+}
+
+}  // namespace
+}  // namespace romie::sim
+
+namespace romie::sim {
+namespace {
+
+// with only the level lidar ring (0.75 m up) the low boulders of the dense field are invisible:
+// the robot runs into them, and the stuck detector and recoveries must bring every leg to an end
+TEST(Mission, BlindToLowBouldersTheRobotRecoversOrSkipsWithinBounds) {
+  testing::TempDir dir;
+  std::string text = testing::read_file(kScenarios + "/boulder-field.yaml");
+  text.replace(text.find("../worlds"), 9, ROMIE_SOURCE_DIR "/worlds");
+  text.replace(text.find("../robot"), 8, ROMIE_SOURCE_DIR "/robot");
+  text.replace(text.find("boulder-field.sites.csv"), 23, kScenarios + "/boulder-field.sites.csv");
+  text.replace(text.find("mission:"), 8, "sensing: {lidar_layers: 1, lidar_vertical_fov_deg: 0}\nmission:");
+  const Scenario s = load_scenario(dir.write("blind.yaml", text));
+  ASSERT_EQ(s.robot.lidar.layers, 1);
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed);  // every site drilled or skipped, within the time cap
+  EXPECT_GT(count(r, "collision"), 0);
+  EXPECT_GT(count(r, "stuck"), 0);
+  EXPECT_EQ(count(r, "stuck"), count(r, "recovery"));
+  EXPECT_EQ(r.metrics["drill_stops"].get<int>() + r.metrics["sites_skipped"].get<int>(), 7);
+  // at most max_recoveries per leg: a stuck leg that runs out of them is skipped, with that reason
+  std::map<int, int> per_site;
+  for (const auto& e : r.events)
+    if (e["type"] == "recovery") {
+      EXPECT_LE(++per_site[e["site"].get<int>()], s.mission.max_recoveries);
+    }
+  for (const auto& k : r.metrics["skipped"]) EXPECT_FALSE(k["reason"].get<std::string>().empty());
 }
 
 }  // namespace
