@@ -26,6 +26,8 @@ struct Obstacle {
   double footprint_radius() const;
   // height of its top above the ground
   double top() const;
+  // horizontal distance from p to the obstacle's footprint (0 inside it)
+  double footprint_distance(const Eigen::Vector2d& p) const;
 };
 
 struct ObstacleField {

@@ -26,6 +26,16 @@ double Obstacle::top() const {
   return 0;
 }
 
+double Obstacle::footprint_distance(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d d = p - centre.head<2>();
+  if (shape != ShapeKind::Box) return std::max(0.0, d.norm() - footprint_radius());
+  // into the box's frame, then the distance to its rectangle
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  const Eigen::Vector2d outside = (local.cwiseAbs() - 0.5 * size.head<2>()).cwiseMax(0.0);
+  return outside.norm();
+}
+
 namespace {
 
 // uniform in [lo, hi) from 53 random bits: the same numbers from every standard library

@@ -70,6 +70,12 @@ Scenario load_scenario(const std::string& path) {
     l.max_range_m = yaml::number(doc, sensing, "lidar_range_m", l.max_range_m, 1, 200);
     if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
   }
+  // the robot cannot start inside an obstacle (generated ones keep clear of every site already)
+  const Eigen::Vector2d start = s.sites_xy[m.start_site];
+  for (const Obstacle& o : s.world.obstacles)
+    if (o.footprint_distance(start) < s.robot.footprint.half_width())
+      throw InputError(sites_path, s.sites.line[m.start_site],
+                       "the start site " + std::to_string(m.start_site) + " is inside or against obstacle '" + o.name + "' of " + s.world.path);
   // the map is inflated by the robot's own half-width (plus a margin for the controller's error)
   s.grid.lethal_radius_m = s.robot.footprint.half_width() + 0.15;
   s.grid.inflation_radius_m = std::max(s.grid.inflation_radius_m, s.robot.footprint.circumscribed_radius + 0.5);

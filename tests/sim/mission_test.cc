@@ -114,6 +114,17 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
       EXPECT_EQ(e.where(), path);
     }
   }
+  // a start under the wall of test-wall.yaml
+  const std::string sites = dir.write("under_wall.csv", "x,y\n10.2,3\n30,0\n");
+  try {
+    load_scenario(dir.write("w.yaml", std::string("world: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
+                                           "/robot/romie.yaml\nsites: " + sites + "\n"));
+    ADD_FAILURE() << "a start inside the wall loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), sites);
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("obstacle 'wall'"), std::string::npos) << e.what();
+  }
   // lat/lon sites on a planar world
   const std::string geo = dir.write("g.yaml", std::string("world: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
                                                   "/robot/romie.yaml\nsites: " + ROMIE_DATA_DIR + "/ity/ity_20.csv\n");

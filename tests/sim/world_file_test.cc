@@ -142,6 +142,18 @@ TEST(WorldFile, BadFilesNameTheLineAndKey) {
   }
 }
 
+TEST(WorldFile, FootprintDistanceOfARotatedBox) {
+  Obstacle o;
+  o.shape = ShapeKind::Box;
+  o.size = {4, 2, 1};
+  o.centre = {10, 0, 0.5};
+  o.yaw = M_PI / 2;  // its 4 m side now runs along y
+  EXPECT_DOUBLE_EQ(o.footprint_distance({10, 1.5}), 0.0);
+  EXPECT_NEAR(o.footprint_distance({13, 0}), 2.0, 1e-12);   // 3 m from the centre, 1 m half-width
+  EXPECT_NEAR(o.footprint_distance({10, 5}), 3.0, 1e-12);   // 2 m half-length
+  EXPECT_NEAR(o.footprint_distance({14, 6}), std::hypot(3.0, 4.0), 1e-12);
+}
+
 TEST(WorldFile, MissingFileIsNamed) {
   try {
     load_world("/nonexistent/world.yaml");
