@@ -34,6 +34,9 @@ class GridPlanner {
   long expansions() const { return expansions_; }
 
  private:
+  // one A* run; a far goal is aimed at along the straight line (aim_along_line) or through the best border cell
+  GridPath search(const LocalGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, bool aim_along_line);
+
   int side_;
   std::vector<double> g_;
   std::vector<int> parent_;

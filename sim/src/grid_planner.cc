@@ -89,6 +89,14 @@ GridPlanner::GridPlanner(int side)
       seen_stamp_(static_cast<std::size_t>(side) * side, 0) {}
 
 GridPath GridPlanner::plan(const LocalGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  GridPath p = search(grid, start, goal, true);
+  // the straight line's border cell can lie inside a pen the robot cannot enter (the unknown
+  // inside of a container): then look for the best way out through the whole border
+  if (p.status == PlanStatus::NoPath && !grid.contains(grid.cell_of(goal))) p = search(grid, start, goal, false);
+  return p;
+}
+
+GridPath GridPlanner::search(const LocalGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, bool aim_along_line) {
   GridPath out;
   bool via_border = false;
   const int n = grid.side();
@@ -105,7 +113,7 @@ GridPath GridPlanner::plan(const LocalGrid& grid, const Eigen::Vector2d& start, 
   const Eigen::Vector2i goal_cell = grid.cell_of(goal);
   bool goal_inside = grid.contains(goal_cell);
   Eigen::Vector2i target = goal_cell;
-  if (!goal_inside) {
+  if (!goal_inside && aim_along_line) {
     // a far goal: aim where the straight line to it leaves the window, if the robot can stand
     // there; otherwise search for the best way out through the border
     const Eigen::Vector2d border = border_point(grid, start, goal);

@@ -86,6 +86,22 @@ TEST(GridPlanner, AFarGoalIsApproachedThroughTheWindowBorder) {
   EXPECT_LT(planner.expansions(), 2000);                // A*, not a flood of the 14 400 cells
 }
 
+TEST(GridPlanner, AFarGoalBehindAPenIsReachedRoundIt) {
+  LocalGrid grid(GridSettings{});
+  std::vector<Eigen::Vector2d> pen;  // a 6 m square pen where the line to the far goal leaves the window
+  segment(&pen, {8, -3}, {14, -3});
+  segment(&pen, {14, -3}, {14, 3});
+  segment(&pen, {14, 3}, {8, 3});
+  segment(&pen, {8, 3}, {8, -3});
+  grid.build_from_points(pen, {0, 0});
+  GridPlanner planner(grid.side());
+  const GridPath p = planner.plan(grid, {0, 0}, {60, 0});
+  ASSERT_EQ(p.status, PlanStatus::Found);
+  std::vector<Eigen::Vector2d> in_window(p.points.begin(), p.points.end() - 1);
+  EXPECT_TRUE(path_clear(grid, in_window, 0));
+  EXPECT_GT(std::abs(in_window.back().y()), 3.0);  // leaves the window beside the pen, not into it
+}
+
 TEST(GridPlanner, PathClearNoticesANewObstacle) {
   LocalGrid grid(GridSettings{});
   grid.build_from_points({}, {0, 0});

@@ -73,6 +73,23 @@ TEST(Mission, GoesRoundAWall) {
   EXPECT_GT(r.metrics["min_clearance_m"].get<double>(), 0.2);
 }
 
+TEST(Mission, AClosedRouteComesBackToTheStartPastTheBlockedSite) {
+  testing::TempDir dir;
+  std::string text = testing::read_file(kScenarios + "/blocked-site.yaml");
+  text.replace(text.find("objective: open"), 15, "objective: closed");
+  text.replace(text.find("../worlds"), 9, ROMIE_SOURCE_DIR "/worlds");
+  text.replace(text.find("../robot"), 8, ROMIE_SOURCE_DIR "/robot");
+  text.replace(text.find("blocked-site.sites.csv"), 22, kScenarios + "/blocked-site.sites.csv");
+  const Scenario s = load_scenario(dir.write("closed.yaml", text));
+  const RunRecord r = run_mission(s, s.seed);
+  EXPECT_TRUE(r.completed) << r.metrics["end_reason"];
+  EXPECT_EQ(r.metrics["drill_stops"], 5);
+  EXPECT_EQ(r.metrics["sites_skipped"], 1);
+  EXPECT_EQ(count(r, "return_start"), 1);
+  const TrajectorySample& end = r.trajectory.back();
+  EXPECT_LT(std::hypot(end.x - s.sites_xy[0].x(), end.y - s.sites_xy[0].y()), s.mission.site_tolerance_m + 0.1);
+}
+
 TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
   testing::TempDir dir;
   std::string text = testing::read_file(kScenarios + "/wall-detour.yaml");
