@@ -142,6 +142,23 @@ TEST(WorldFile, BadFilesNameTheLineAndKey) {
   }
 }
 
+TEST(WorldFile, TheItyFieldWith300BouldersInFiveLines) {  // the example of worlds/README.md
+  testing::TempDir dir;
+  const WorldDescription w = load_world(dir.write("five.yaml", R"(origin: {lat: 6.87484, lon: -8.10309}
+ground: {size_m: [4000, 4000]}
+generate:
+  - {name: boulder, count: 300, size: [0.2, 0.6], area: {min_xy: [-1750, -1750], max_xy: [1750, 1750]}}
+)"));
+  const auto obstacles = place_obstacles(w, {});
+  ASSERT_EQ(obstacles.size(), 300u);
+  for (const Obstacle& o : obstacles) {
+    EXPECT_EQ(o.shape, ShapeKind::Sphere);
+    EXPECT_GE(o.size.x(), 0.2);
+    EXPECT_LT(o.size.x(), 0.6);
+    EXPECT_LE(o.centre.head<2>().cwiseAbs().maxCoeff(), 1750);
+  }
+}
+
 TEST(WorldFile, FootprintDistanceOfARotatedBox) {
   Obstacle o;
   o.shape = ShapeKind::Box;
