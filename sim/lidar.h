@@ -45,6 +45,7 @@ class Lidar {
   std::vector<Eigen::Vector3d> directions_;  // unit beam directions in the sensor frame
   std::vector<double> azimuths_;             // of each beam, sensor frame
   std::vector<const btCollisionObject*> candidates_;
+  std::vector<double> lengths_, fractions_;  // per beam, this scan: ray length and nearest hit (1 = none)
 };
 
 }  // namespace romie::sim

@@ -77,24 +77,42 @@ void Lidar::scan(btCollisionWorld& world, const Eigen::Isometry3d& sensor_pose, 
   // a level sensor (flat ground): beam azimuths map to world bearings by the sensor's yaw alone;
   // sectors are widened by the sensor's tilt so a tilted robot misses nothing
   const double tilt = std::acos(std::clamp(sensor_pose.linear()(2, 2), -1.0, 1.0));
-  std::normal_distribution<double> noise(0.0, params_.range_noise_m);
-
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
+  const int beams = params_.beams;
+  const std::size_t total = directions_.size();
+  lengths_.resize(total);
+  fractions_.assign(total, 1.0);
+  for (std::size_t i = 0; i < total; ++i) {
     const Eigen::Vector3d dir = sensor_pose.linear() * directions_[i];
-    double length = range;
-    if (dir.z() < -1e-9) length = std::min(length, -origin.z() / dir.z());  // meets the ground first
-    const btVector3 from = to_bt(origin), to = to_bt(Eigen::Vector3d(origin + length * dir));
-    double best = 1.0;
-    for (const Sector& s : sectors) {
-      if (std::abs(std::remainder(azimuths_[i] - s.bearing, 2 * M_PI)) > s.half_width + tilt + 1e-6) continue;
-      btCollisionWorld::ClosestRayResultCallback hit(from, to);
-      btCollisionWorld::rayTestSingle(btTransform(btQuaternion::getIdentity(), from), btTransform(btQuaternion::getIdentity(), to),
-                                      const_cast<btCollisionObject*>(s.object), s.object->getCollisionShape(), s.object->getWorldTransform(), hit);
-      if (hit.hasHit() && hit.m_closestHitFraction < best) best = hit.m_closestHitFraction;
+    lengths_[i] = range;
+    if (dir.z() < -1e-9) lengths_[i] = std::min(range, -origin.z() / dir.z());  // meets the ground first
+  }
+  // each obstacle is cast against only the beams of its sector (every ring)
+  for (const Sector& s : sectors) {
+    const double half = s.half_width + tilt + 1e-6;
+    auto cast = [&](int b) {
+      for (int l = 0; l < params_.layers; ++l) {
+        const std::size_t i = static_cast<std::size_t>(l) * beams + b;
+        const Eigen::Vector3d dir = sensor_pose.linear() * directions_[i];
+        const btVector3 from = to_bt(origin), to = to_bt(Eigen::Vector3d(origin + lengths_[i] * dir));
+        btCollisionWorld::ClosestRayResultCallback hit(from, to);
+        btCollisionWorld::rayTestSingle(btTransform(btQuaternion::getIdentity(), from), btTransform(btQuaternion::getIdentity(), to),
+                                        const_cast<btCollisionObject*>(s.object), s.object->getCollisionShape(), s.object->getWorldTransform(), hit);
+        if (hit.hasHit() && hit.m_closestHitFraction < fractions_[i]) fractions_[i] = hit.m_closestHitFraction;
+      }
+    };
+    if (half >= M_PI) {
+      for (int b = 0; b < beams; ++b) cast(b);
+      continue;
     }
+    for (int b = 0; b < beams; ++b)  // azimuths are the same for every ring: test them once per beam
+      if (std::abs(std::remainder(azimuths_[b] - s.bearing, 2 * M_PI)) <= half) cast(b);
+  }
+  std::normal_distribution<double> noise(0.0, params_.range_noise_m);
+  for (std::size_t i = 0; i < total; ++i) {
+    const Eigen::Vector3d dir = sensor_pose.linear() * directions_[i];
     LidarReturn& r = out->returns[i];
-    r.obstacle = best < 1.0;
-    r.range = best * length;
+    r.obstacle = fractions_[i] < 1.0;
+    r.range = fractions_[i] * lengths_[i];
     if (r.obstacle) {
       r.range = std::max(0.0, r.range + (params_.range_noise_m > 0 ? noise(rng) : 0.0));
       ++out->obstacle_hits;
