@@ -52,7 +52,7 @@ struct WorldDescription {
   std::vector<Obstacle> obstacles;          // the explicit ones
   std::vector<ObstacleField> fields;        // the generated ones
   std::vector<Eigen::Vector2d> keep_out;    // from the world's `sites` file (local metres)
-  std::optional<Eigen::Vector3d> start;     // x, y, yaw (rad): where a robot starts if the scenario does not say
+  std::optional<Eigen::Vector3d> start;     // x, y, yaw (rad): where bench-physics starts the robot (missions start on a site)
 
   // local ENU metres of a geodetic point (the world must have an origin)
   Eigen::Vector2d to_local(double lat, double lon) const;

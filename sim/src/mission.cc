@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <optional>
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
