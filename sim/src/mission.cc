@@ -367,9 +367,11 @@ class MissionRun {
 
   void write_metrics(const std::string& end_reason, double wall_s) {
     const ContactMonitor& c = physics_->contacts();
-    nlohmann::json skipped = nlohmann::json::array();
-    for (const SiteRecord& r : record_.sites)
+    nlohmann::json skipped = nlohmann::json::array(), site_log = nlohmann::json::array();
+    for (const SiteRecord& r : record_.sites) {
       if (r.outcome == SiteOutcome::Skipped) skipped.push_back({{"site", r.site}, {"reason", r.reason}, {"t", r.time_s}});
+      site_log.push_back({{"site", r.site}, {"outcome", r.outcome == SiteOutcome::Drilled ? "drilled" : "skipped"}, {"t", r.time_s}});
+    }
     const double sim = now();
     record_.metrics = {
         {"scenario", s_.name},
@@ -381,6 +383,7 @@ class MissionRun {
         {"sites_total", s_.sites_xy.size()},
         {"sites_skipped", skipped.size()},
         {"skipped", skipped},
+        {"sites_in_order", site_log},  // when each site was done, in the order the robot handled them
         {"distance_driven_m", distance_},
         {"planned_length_m", planned_length_m_},
         {"solver", solver_},

@@ -8,7 +8,7 @@ namespace romie::sim {
 
 Scenario load_scenario(const std::string& path) {
   const yaml::Document doc = yaml::load(path);
-  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "planner", "mission", "sensing", "navigation"}, "");
+  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation"}, "");
   Scenario s;
   s.path = path;
   s.name = yaml::text(doc, doc.root, "name", path);
@@ -25,6 +25,11 @@ Scenario load_scenario(const std::string& path) {
     s.sites_xy.push_back(p);
   }
   s.seed = static_cast<std::uint64_t>(yaml::integer(doc, doc.root, "seed", 1, 0, 1L << 53));
+  // another layout of the world's generated obstacles: every field reseeded from this one number
+  if (yaml::child(doc, doc.root, "world_seed", false).IsDefined()) {
+    const auto world_seed = static_cast<std::uint64_t>(yaml::integer(doc, doc.root, "world_seed", 1, 0, 1L << 53));
+    for (std::size_t i = 0; i < s.world.fields.size(); ++i) s.world.fields[i].seed = world_seed * 1000003ULL + i;
+  }
 
   MissionSettings& m = s.mission;
   const YAML::Node planner_node = yaml::child(doc, doc.root, "planner", false);

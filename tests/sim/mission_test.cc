@@ -44,6 +44,9 @@ TEST(Mission, ABlockedSiteIsSkippedWithItsReasonAndTheRestDrilled) {
     if (site.outcome == SiteOutcome::Drilled) drilled.push_back(site.site);
   std::sort(drilled.begin(), drilled.end());
   EXPECT_EQ(drilled, (std::vector<int>{0, 1, 2, 4, 5}));
+  ASSERT_EQ(r.metrics["sites_in_order"].size(), 6u);
+  EXPECT_EQ(r.metrics["sites_in_order"][0]["site"], 0);
+  for (std::size_t i = 1; i < 6; ++i) EXPECT_GE(r.metrics["sites_in_order"][i]["t"].get<double>(), r.metrics["sites_in_order"][i - 1]["t"].get<double>());
   // drilling is stationary: the stepped time plus the drill holds is the whole time
   const double holds = 5 * (60 + 2 * s.robot.auger.stroke_m / s.robot.auger.feed_speed_mps);
   EXPECT_NEAR(r.metrics["driving_time_s"].get<double>() + holds, r.metrics["time_to_complete_s"].get<double>(), 1.0);
@@ -142,6 +145,13 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_NE(std::string(e.what()).find("obstacle 'wall'"), std::string::npos) << e.what();
   }
+  // world_seed gives another layout of the generated obstacles
+  const std::string base = std::string("world: ") + ROMIE_SOURCE_DIR + "/worlds/ity-boulders.yaml\nrobot: " + ROMIE_SOURCE_DIR +
+                           "/robot/romie.yaml\nsites: " + ROMIE_DATA_DIR + "/ity/ity_20.csv\n";
+  const Scenario plain = load_scenario(dir.write("p.yaml", base)), reseeded = load_scenario(dir.write("r.yaml", base + "world_seed: 5\n"));
+  EXPECT_EQ(plain.world.fields[0].seed, 1u);
+  EXPECT_NE(reseeded.world.fields[0].seed, plain.world.fields[0].seed);
+  EXPECT_NE(place_obstacles(reseeded.world, reseeded.sites_xy)[10].centre, place_obstacles(plain.world, plain.sites_xy)[10].centre);
   // lat/lon sites on a planar world
   const std::string geo = dir.write("g.yaml", std::string("world: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
                                                   "/robot/romie.yaml\nsites: " + ROMIE_DATA_DIR + "/ity/ity_20.csv\n");
