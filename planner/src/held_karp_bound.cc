@@ -4,7 +4,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
+
+#include <lemon/bin_heap.h>
+#include <lemon/maps.h>
 
 #include "planner/neighbours.h"
 
@@ -45,6 +47,60 @@ void close_one_tree(OneTree& t, int n, ForEachEdge for_each_edge) {
   }
 }
 
+// Prim's algorithm on the candidate graph in compressed rows with LEMON's indexed binary heap;
+// the ascent builds a 1-tree every iteration, so the rows and buffers are kept between builds
+// (a std::priority_queue over the nested adjacency lists was 77 % of the open ity_200 setup)
+class OneTreeBuilder {
+ public:
+  explicit OneTreeBuilder(const CandidateGraph& graph)
+      : n_(static_cast<int>(graph.adjacency.size())), first_(n_ + 1, 0), cross_(n_, Heap::PRE_HEAP), heap_(cross_) {
+    for (int i = 0; i < n_; ++i) first_[i + 1] = first_[i] + static_cast<int>(graph.adjacency[i].size());
+    target_.reserve(first_[n_]);
+    cost_.reserve(first_[n_]);
+    for (const auto& row : graph.adjacency)
+      for (const auto& [j, c] : row) target_.push_back(j), cost_.push_back(c);
+  }
+
+  const OneTree& build(const std::vector<double>& pi) {
+    OneTree& t = tree_;
+    t.parent.assign(n_, -1);
+    t.order.clear();
+    t.weight = 0;
+    t.special = t.special_partner = -1;
+    for (int v = 0; v < n_; ++v) cross_[v] = Heap::PRE_HEAP;
+    heap_.clear();
+    heap_.push(0, 0.0);
+    while (!heap_.empty()) {
+      const int u = heap_.top();
+      const double k = heap_.prio();
+      heap_.pop();
+      t.order.push_back(u);
+      t.weight += k;
+      for (int e = first_[u]; e < first_[u + 1]; ++e) {
+        const int v = target_[e];
+        const auto state = heap_.state(v);
+        if (state == Heap::POST_HEAP) continue;
+        const double w = cost_[e] + pi[u] + pi[v];
+        if (state == Heap::PRE_HEAP) heap_.push(v, w), t.parent[v] = u;
+        else if (w < heap_[v]) heap_.decrease(v, w), t.parent[v] = u;
+      }
+    }
+    close_one_tree(t, n_, [&](int v, auto&& visit) {
+      for (int e = first_[v]; e < first_[v + 1]; ++e) visit(target_[e], cost_[e] + pi[v] + pi[target_[e]]);
+    });
+    return t;
+  }
+
+ private:
+  using Heap = lemon::BinHeap<double, lemon::RangeMap<int>>;
+  int n_;
+  std::vector<int> first_, target_;
+  std::vector<double> cost_;
+  lemon::RangeMap<int> cross_;
+  Heap heap_;
+  OneTree tree_;
+};
+
 }  // namespace
 
 CandidateGraph build_candidate_graph(const Problem& problem) {
@@ -65,33 +121,8 @@ CandidateGraph build_candidate_graph(const Problem& problem) {
 }
 
 OneTree one_tree(const CandidateGraph& graph, const std::vector<double>& pi) {
-  const int n = static_cast<int>(graph.adjacency.size());
-  OneTree t;
-  t.parent.assign(n, -1);
-  t.order.reserve(n);
-  std::vector<double> key(n, kInf);
-  std::vector<char> done(n, 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  key[0] = 0;
-  heap.emplace(0.0, 0);
-  while (!heap.empty()) {
-    const auto [k, u] = heap.top();
-    heap.pop();
-    if (done[u] || k > key[u]) continue;
-    done[u] = 1;
-    t.order.push_back(u);
-    t.weight += u == 0 ? 0.0 : k;
-    for (const auto& [v, c] : graph.adjacency[u]) {
-      if (done[v]) continue;
-      const double w = c + pi[u] + pi[v];
-      if (w < key[v]) key[v] = w, t.parent[v] = u, heap.emplace(w, v);
-    }
-  }
-  close_one_tree(t, n, [&](int v, auto&& visit) {
-    for (const auto& [j, c] : graph.adjacency[v]) visit(j, c + pi[v] + pi[j]);
-  });
-  return t;
+  OneTreeBuilder builder(graph);
+  return builder.build(pi);
 }
 
 OneTree one_tree(const Problem& problem, const std::vector<double>& pi) {
@@ -121,7 +152,8 @@ AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& grap
       if (d != 2) return false;
     return true;
   };
-  OneTree t = one_tree(graph, pi);
+  OneTreeBuilder builder(graph);
+  OneTree t = builder.build(pi);
   double best = value(t);
   std::vector<double> best_pi = pi;
   bool tour = is_tour(t);
@@ -147,7 +179,7 @@ AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& grap
     for (int p = 1; p <= period && it < options.max_iterations; ++p) {
       for (int i = 0; i < n; ++i) pi[i] += step * (7 * v[i] + 3 * last_v[i]) / 10.0;
       last_v = v;
-      t = one_tree(graph, pi);
+      t = builder.build(pi);
       ++it;
       for (int i = 0; i < n; ++i) v[i] = t.degree[i] - 2;
       const double w = value(t);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "planner/plan.h"
 #include "planner/solver.h"
 #include "test_sites.h"
@@ -33,6 +36,41 @@ TEST(HeldKarpBound, NeverExceedsTheOptimumAndIsClose) {
       const double lb = route_lower_bound(p, c.ascent());
       EXPECT_LE(lb, opt * (1 + 1e-9));
       EXPECT_GE(lb, 0.9 * opt) << "the ascent should get within 10% on 16 uniform sites";
+    }
+  }
+}
+
+// the candidate-graph 1-tree (the ascent's fast path) on a complete candidate graph must be the
+// complete-graph 1-tree: same weight and degrees, for any penalties
+TEST(OneTree, OnACompleteGraphMatchesTheDenseOne) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const SiteSet sites = testing::random_planar(40, seed);
+    for (Objective o : {Objective::Closed, Objective::Open}) {
+      ProblemSpec spec;
+      spec.objective = o;
+      const Problem p(sites, spec);
+      CandidateGraph complete;
+      complete.adjacency.resize(p.size());
+      for (int i = 0; i < p.size(); ++i)
+        for (int j = 0; j < p.size(); ++j)
+          if (i != j) complete.adjacency[i].emplace_back(j, p.cost(i, j));
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> penalty(-40.0, 40.0);
+      for (int round = 0; round < 4; ++round) {
+        std::vector<double> pi(p.size(), 0.0);
+        if (round > 0)
+          for (double& x : pi) x = penalty(rng);
+        const OneTree sparse = one_tree(complete, pi);
+        const OneTree dense = one_tree(p, pi);
+        EXPECT_NEAR(sparse.weight, dense.weight, 1e-9 * std::abs(dense.weight) + 1e-6);
+        int edges = 0;
+        for (int v = 0; v < p.size(); ++v) {
+          edges += sparse.parent[v] >= 0;
+          EXPECT_GE(sparse.degree[v], 1);
+        }
+        EXPECT_EQ(edges, p.size() - 1) << "a spanning tree";
+        EXPECT_EQ(static_cast<int>(sparse.order.size()), p.size());
+      }
     }
   }
 }
