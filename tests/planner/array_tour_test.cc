@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 namespace romie::planner {
 namespace {
 
@@ -29,6 +32,31 @@ TEST(ArrayTour, SwapRunsAndReverseRunWorkAcrossTheArrayEnd) {
   order.clear();
   for (int c = 5, k = 0; k < 8; ++k, c = t.next(c)) order.push_back(c);
   EXPECT_EQ(order, (std::vector<int>{5, 0, 1, 2, 3, 7, 6, 4}));
+}
+
+// every cyclic run, wrapping or not, odd or even length, against a plain copy-and-reverse
+TEST(ArrayTour, ReverseRunMatchesAPlainReversalForEveryRun) {
+  for (int n : {5, 8, 13}) {
+    std::vector<int> start(n);
+    for (int k = 0; k < n; ++k) start[k] = k;
+    std::mt19937 rng(n);
+    std::shuffle(start.begin(), start.end(), rng);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        ArrayTour t(start);
+        t.reverse_run(start[i], start[j]);
+        std::vector<int> want = start;
+        const int len = (j - i + n) % n + 1;
+        std::vector<int> run;
+        for (int k = 0; k < len; ++k) run.push_back(start[(i + k) % n]);
+        std::reverse(run.begin(), run.end());
+        for (int k = 0; k < len; ++k) want[(i + k) % n] = run[k];
+        EXPECT_EQ(t.nodes(), want) << "n " << n << " run " << i << ".." << j;
+        for (int k = 0; k < n; ++k) EXPECT_EQ(t.pos(t.at(k)), k);
+        t.undo_journal();
+        EXPECT_EQ(t.nodes(), start);
+      }
+  }
 }
 
 TEST(ArrayTour, JournalUndoesEverything) {
