@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""Writes the generated planar fields of BENCHMARK.md's 2026-12-16 checks (x,y metres, CSV).
+
+usage: make_fields.py OUTDIR
+
+u200/u500/u1000: uniform in a 3 km square; c1000: 12 Gaussian clusters (sigma 60 m) with
+centres uniform in a 5 km square; g400: 20 x 20 grid at 10 m with 0.5 m jitter; corr500:
+uniform in a 5 km x 50 m strip; ring600: a 1 km circle with 5 m jitter. One seeded stream
+(random.Random(11)) in this order, so the files are the same on every machine.
+"""
+import math
+import os
+import random
+import sys
+
+
+def write(outdir, name, pts):
+    with open(os.path.join(outdir, name + ".csv"), "w") as f:
+        f.write("x,y\n")
+        for x, y in pts:
+            f.write(f"{x:.3f},{y:.3f}\n")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    os.makedirs(out, exist_ok=True)
+    r = random.Random(11)
+    for n in (200, 500, 1000):
+        write(out, f"u{n}", [(r.uniform(0, 3000), r.uniform(0, 3000)) for _ in range(n)])
+    centres = [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(12)]
+    write(out, "c1000", [(c[0] + r.gauss(0, 60), c[1] + r.gauss(0, 60)) for c in (r.choice(centres) for _ in range(1000))])
+    write(out, "g400", [(10 * i + r.uniform(-0.5, 0.5), 10 * j + r.uniform(-0.5, 0.5)) for i in range(20) for j in range(20)])
+    write(out, "corr500", [(r.uniform(0, 5000), r.uniform(0, 50)) for _ in range(500)])
+    write(out, "ring600", [(1000 * math.cos(t) + r.uniform(-5, 5), 1000 * math.sin(t) + r.uniform(-5, 5))
+                           for t in (r.uniform(0, 2 * math.pi) for _ in range(600))])
+
+
+if __name__ == "__main__":
+    main()
