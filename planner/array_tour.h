@@ -92,24 +92,24 @@ class ArrayTour {
 
   // reverse the cyclic run of positions i, i+1, ..., j
   void reverse(int i, int j) {
-    const int n = size();
-    int len = (j - i + n) % n + 1;
     if (journaling_) journal_.push_back({Op::Reverse, i, j});
     if (i <= j) {  // the run does not wrap: a plain two-ended loop (8-10 % of ILK's time on ity_1000)
-      for (; i < j; ++i, --j) {
-        const int c1 = tour_[i], c2 = tour_[j];
-        tour_[i] = c2, pos_[c2] = i;
-        tour_[j] = c1, pos_[c1] = j;
-      }
+      for (; i < j; ++i, --j) swap_positions(i, j);
       return;
     }
+    const int n = size();
+    const int len = (j - i + n) % n + 1;
     for (int k = 0; k < len / 2; ++k) {
-      const int c1 = tour_[i], c2 = tour_[j];
-      tour_[i] = c2, pos_[c2] = i;
-      tour_[j] = c1, pos_[c1] = j;
+      swap_positions(i, j);
       if (++i == n) i = 0;
       if (--j < 0) j = n - 1;
     }
+  }
+
+  void swap_positions(int i, int j) {
+    const int c1 = tour_[i], c2 = tour_[j];
+    tour_[i] = c2, pos_[c2] = i;
+    tour_[j] = c1, pos_[c1] = j;
   }
 
   std::vector<int> tour_;

@@ -153,7 +153,7 @@ AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& grap
     return true;
   };
   OneTreeBuilder builder(graph);
-  OneTree t = builder.build(pi);
+  const OneTree& t = builder.build(pi);  // the builder's tree: every build() below updates it
   double best = value(t);
   std::vector<double> best_pi = pi;
   bool tour = is_tour(t);
@@ -179,7 +179,7 @@ AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& grap
     for (int p = 1; p <= period && it < options.max_iterations; ++p) {
       for (int i = 0; i < n; ++i) pi[i] += step * (7 * v[i] + 3 * last_v[i]) / 10.0;
       last_v = v;
-      t = builder.build(pi);
+      builder.build(pi);
       ++it;
       for (int i = 0; i < n; ++i) v[i] = t.degree[i] - 2;
       const double w = value(t);

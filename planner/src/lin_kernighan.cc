@@ -106,19 +106,15 @@ bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
   }
   for (int a = 0; a < count; ++a) {
     const Alt alt = alts[a];
-    if (level == max_depth_ && alt.score - problem_.cost(alt.t4, t1) <= best_gain_) {
-      // the chain ends here without a better closing: the move need not be made and unmade
-      touched_.push_back(alt.t3);
-      touched_.push_back(alt.t4);
-      continue;
-    }
+    touched_.push_back(alt.t3);
+    touched_.push_back(alt.t4);
+    const double closed = alt.score - problem_.cost(alt.t4, t1);
+    // at the deepest level a move that closes no better is not worth making and unmaking
+    if (level == max_depth_ && closed <= best_gain_) continue;
     const size_t mark = tour.mark();
     if (forward) tour.two_opt_move(t1, alt.t4);  // t1 t2 .. t4 t3  ->  t1 t4 .. t2 t3
     else tour.two_opt_move(alt.t3, t2);          // t3 t4 .. t2 t1  ->  t3 t2 .. t4 t1
     added_.emplace_back(t2, alt.t3);
-    touched_.push_back(alt.t3);
-    touched_.push_back(alt.t4);
-    const double closed = alt.score - problem_.cost(alt.t4, t1);
     if (closed > best_gain_) best_gain_ = closed, best_mark_ = tour.mark();
     if (level < max_depth_) step(tour, level + 1, t1, alt.t4, alt.score);
     if (best_gain_ > kEps && best_mark_ > 0) return true;

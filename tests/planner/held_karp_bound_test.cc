@@ -40,8 +40,8 @@ TEST(HeldKarpBound, NeverExceedsTheOptimumAndIsClose) {
   }
 }
 
-// the candidate-graph 1-tree (the ascent's fast path) on a complete candidate graph must be the
-// complete-graph 1-tree: same weight and degrees, for any penalties
+// the candidate-graph 1-tree (the ascent's fast path) on a complete candidate graph must be a
+// minimum 1-tree of the complete graph: the dense one's weight, a spanning tree, for any penalties
 TEST(OneTree, OnACompleteGraphMatchesTheDenseOne) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const SiteSet sites = testing::random_planar(40, seed);
