@@ -6,6 +6,7 @@ add_library(romie_planner
   src/construction_path.cc
   src/exact.cc
   src/held_karp_bound.cc
+  src/kicks.cc
   src/lin_kernighan.cc
   src/local_search.cc
   src/metaheuristics.cc

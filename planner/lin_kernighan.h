@@ -51,8 +51,9 @@ struct IteratedLkOptions {
   std::uint64_t seed = 1;
 };
 
-// iterated LK: local optimum, then repeated segment-local double-bridge kicks, each kept only if
-// LK brings the tour back no longer than before
+// iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
+// rearrangements at the longest edges; kicks.h), each kept only if LK brings the tour back no
+// longer than before
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,

@@ -7,6 +7,10 @@ u200/u500/u1000: uniform in a 3 km square; c1000: 12 Gaussian clusters (sigma 60
 centres uniform in a 5 km square; g400: 20 x 20 grid at 10 m with 0.5 m jitter; corr500:
 uniform in a 5 km x 50 m strip; ring600: a 1 km circle with 5 m jitter. One seeded stream
 (random.Random(11)) in this order, so the files are the same on every machine.
+
+Also clustered_400_1 and clustered_400_6 (10 Gaussian clusters, sigma 60 m, centres uniform in
+a 5 km square, each from its own random.Random(seed)): the two fields of data/fields/ that the
+planner tests use.
 """
 import math
 import os
@@ -35,6 +39,11 @@ def main():
     write(out, "corr500", [(r.uniform(0, 5000), r.uniform(0, 50)) for _ in range(500)])
     write(out, "ring600", [(1000 * math.cos(t) + r.uniform(-5, 5), 1000 * math.sin(t) + r.uniform(-5, 5))
                            for t in (r.uniform(0, 2 * math.pi) for _ in range(600))])
+    for seed in (1, 6):
+        r = random.Random(seed)
+        centres = [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(10)]
+        write(out, f"clustered_400_{seed}",
+              [(c[0] + r.gauss(0, 60), c[1] + r.gauss(0, 60)) for c in (r.choice(centres) for _ in range(400))])
 
 
 if __name__ == "__main__":

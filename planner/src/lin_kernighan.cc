@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/kicks.h"
+
 namespace romie::planner {
 namespace {
 
@@ -203,43 +205,31 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   Deadline deadline(options.time_limit_s);
   long k = 0;
+  const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
+  // one kick in 8 cuts at long edges (measured on clustered, uniform and the Ity fields); above
+  // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 50 % slower
+  const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
   for (; k < budget; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
-    // a double bridge: four cut points, either near one another in space (a random node and
-    // short random walks over the candidates) or in the tour (segments of at most 50 nodes);
-    // R S1 S2 S3 becomes R S3 S2 S1, four new edges that no sequential 3-opt step undoes
-    int p[4];
-    if (rng() & 1) {
-      int w = static_cast<int>(rng() % static_cast<unsigned>(n));
-      for (int c = 0; c < 4; ++c) {
-        p[c] = tour.pos(w);
-        const int steps = 1 + static_cast<int>(rng() % 3);
-        for (int s = 0; s < steps; ++s) {
-          const auto& cl = candidates[w];
-          if (!cl.empty()) w = cl[rng() % cl.size()];
-        }
-      }
-      std::sort(p, p + 4);
-    } else {
-      const int span = std::max(1, std::min(50, (n - 4) / 3));
-      p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 3 * span - 1));
-      for (int c = 1; c < 4; ++c) p[c] = p[c - 1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
-    }
-    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
-    bool fixed = false;
-    for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
-    if (fixed) continue;
-    const int a1 = tour.at(p[0]), a2 = tour.at(p[0] + 1), b1 = tour.at(p[1]), b2 = tour.at(p[1] + 1),
-              c1 = tour.at(p[2]), c2 = tour.at(p[2] + 1), d1 = tour.at(p[3]), d2 = tour.at((p[3] + 1) % n);
-    // a1 [a2..b1] [b2..c1] [c2..d1] d2  ->  a1 [c2..d1] [b2..c1] [a2..b1] d2
-    const double delta = problem.cost(a1, c2) + problem.cost(d1, b2) + problem.cost(c1, a2) + problem.cost(b1, d2) -
-                         problem.cost(a1, a2) - problem.cost(b1, b2) - problem.cost(c1, c2) - problem.cost(d1, d2);
+    // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
+    // long edges (kicks.h)
+    int p[4], ends[8];
+    double delta = 0;
     tour.clear_journal();
-    tour.reverse_run(a2, d1);  // d1..c2 c1..b2 b1..a2
-    tour.reverse_run(d1, c2);
-    tour.reverse_run(c1, b2);
-    tour.reverse_run(b1, a2);
-    for (int c : {a1, a2, b1, b2, c1, c2, d1, d2}) lk.activate(c);
+    if (k % long_period == long_period - 1) {
+      if (!long_edge_kick(problem, tour, rng, arrangements, ends, &delta)) continue;
+    } else {
+      if (rng() & 1) spatial_cuts(tour, candidates, rng, p);
+      else segment_cuts(n, rng, p);
+      if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
+      bool fixed = false;
+      for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
+      if (fixed) continue;
+      delta = arrangement_delta(problem, tour, p, kDoubleBridge);
+      cut_ends(tour, p, ends);
+      arrange(tour, p, kDoubleBridge);
+    }
+    for (int c : ends) lk.activate(c);
     const double gain = lk.optimize(tour);
     if (delta - gain > 1e-7) tour.undo_journal();
     tour.clear_journal();

@@ -199,6 +199,21 @@ TEST(Metaheuristics, TabuWalksOnlyGetBetterWithMoreIterations) {
   }
 }
 
+// Two seeded clustered fields (planner/bench/make_fields.py) on which the default solver, before
+// its long-edge kicks, stayed in a poor order of the clusters for two seeds of three (closed
+// 26603 m, open 19586 m). Best known: 60000-kick runs
+TEST(DefaultSolver, OrdersWholeClustersOnClusteredFields) {
+  const SiteSet closed_field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_400_1.csv");
+  const SiteSet open_field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_400_6.csv");
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    PlanRequest closed = request("", Objective::Closed);
+    PlanRequest open = request("", Objective::Open);
+    closed.options.seed = open.options.seed = seed;
+    EXPECT_LE(plan(closed_field, closed).length, 26335.8 * 1.001) << "seed " << seed;
+    EXPECT_LE(plan(open_field, open).length, 19079.8 * 1.001) << "seed " << seed;
+  }
+}
+
 TEST(QLearning, ReproducesTheStudyOnIty20) {
   // the study reports 11096.2 (deg1e5 units, open path from site 0) for both methods on ity_20
   const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");

@@ -1,0 +1,52 @@
+// The perturbations of iterated LK: which four tour edges to cut, and how to reconnect the three
+// segments between them. Positions p[0] < p[1] < p[2] < p[3] cut the edges after them, so the
+// tour reads R S0 S1 S2 with S0 = p[0]+1 .. p[1], S1 = .. p[2], S2 = .. p[3].
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "planner/array_tour.h"
+#include "planner/problem.h"
+
+namespace romie::planner {
+
+// R S0 S1 S2 becomes R followed by the segments in `order`, each reversed where `reversed` says
+// (indexed by segment)
+struct Arrangement {
+  int order[3];
+  bool reversed[3];
+};
+
+// the double bridge R S2 S1 S0: four new edges that no sequential 3-opt step undoes
+constexpr Arrangement kDoubleBridge = {{2, 1, 0}, {false, false, false}};
+
+// the arrangements (of 3! orders times 2^3 orientations) in which none of the four cut edges
+// survives: 25, the double bridge among them
+std::vector<Arrangement> arrangements_replacing_every_cut();
+
+// the change in tour cost that arrangement `a` of the segments cut after positions p makes
+double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a);
+
+// applies arrangement `a` with at most six journaled reversals
+void arrange(ArrayTour& tour, const int p[4], const Arrangement& a);
+
+// the eight nodes at the ends of the cut edges
+void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]);
+
+// cut points near one another in space: a random node and short random walks over the candidates
+void spatial_cuts(const ArrayTour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
+                  int p[4]);
+
+// cut points near one another in the tour: segments of at most 50 nodes (n >= 8)
+void segment_cuts(int n, std::mt19937_64& rng, int p[4]);
+
+// Cuts four of the tour's 12 longest edges (on an open route the free end is always in that
+// pool) and applies the cheapest arrangement over 4 random draws. Between clusters these edges
+// are the links, so this kick reorders whole clusters and moves the free end across the field,
+// which the two kinds above (within about 50 tour positions) cannot. Returns false, changing
+// nothing, when no draw avoids the tied edge; else the cut ends and the change in cost.
+bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng,
+                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta);
+
+}  // namespace romie::planner

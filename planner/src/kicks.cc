@@ -1,0 +1,174 @@
+#include "planner/kicks.h"
+
+#include <algorithm>
+
+namespace romie::planner {
+
+namespace {
+
+// whether none of the four cut edges survives arrangement `a` (a cut edge joins the end of one
+// segment, or R, to the start of the next in the original order)
+bool replaces_every_cut(const Arrangement& a) {
+  // the joins of the new order as (left, right) end ids: segment k starts at 2k and ends at 2k+1,
+  // R ends at -1 and starts again (after S2) at 6
+  int prev = -1;
+  for (int k = 0; k <= 3; ++k) {
+    int in = 6, out = 6;
+    if (k < 3) {
+      const int seg = a.order[k];
+      in = a.reversed[seg] ? 2 * seg + 1 : 2 * seg;
+      out = a.reversed[seg] ? 2 * seg : 2 * seg + 1;
+    }
+    // an original edge joins end 2j+1 (or -1) to start 2j+2, in either direction
+    const int lo = std::min(prev, in), hi = std::max(prev, in);
+    if (hi == lo + 1 && (lo == -1 || lo % 2 != 0)) return false;
+    prev = out;
+  }
+  return true;
+}
+
+// whether arrangement `a` joins again two nodes whose edge it cuts, as it does when a segment or
+// R is a single node (turning one node changes nothing)
+bool keeps_a_cut_edge(const ArrayTour& tour, const int p[4], const Arrangement& a) {
+  const int n = tour.size();
+  auto at = [&](int i) { return tour.at(i % n); };
+  auto is_cut = [&](int u, int v) {
+    for (int c = 0; c < 4; ++c) {
+      const int x = at(p[c]), y = at(p[c] + 1);
+      if ((u == x && v == y) || (u == y && v == x)) return true;
+    }
+    return false;
+  };
+  int from = at(p[0]);
+  for (int k = 0; k < 3; ++k) {
+    const int seg = a.order[k], first = at(p[seg] + 1), last = at(p[seg + 1]);
+    if (is_cut(from, a.reversed[seg] ? last : first)) return true;
+    from = a.reversed[seg] ? first : last;
+  }
+  return is_cut(from, at(p[3] + 1));
+}
+
+}  // namespace
+
+void spatial_cuts(const ArrayTour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
+                  int p[4]) {
+  int w = static_cast<int>(rng() % static_cast<unsigned>(tour.size()));
+  for (int c = 0; c < 4; ++c) {
+    p[c] = tour.pos(w);
+    const int steps = 1 + static_cast<int>(rng() % 3);
+    for (int s = 0; s < steps; ++s) {
+      const auto& cl = candidates[w];
+      if (!cl.empty()) w = cl[rng() % cl.size()];
+    }
+  }
+  std::sort(p, p + 4);
+}
+
+void segment_cuts(int n, std::mt19937_64& rng, int p[4]) {
+  const int span = std::max(1, std::min(50, (n - 4) / 3));
+  p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 3 * span - 1));
+  for (int c = 1; c < 4; ++c) p[c] = p[c - 1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+}
+
+double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a) {
+  const int n = tour.size();
+  auto at = [&](int i) { return tour.at(i % n); };
+  double delta = 0;
+  int from = at(p[0]);
+  for (int k = 0; k < 3; ++k) {
+    const int seg = a.order[k], first = at(p[seg] + 1), last = at(p[seg + 1]);
+    delta += problem.cost(from, a.reversed[seg] ? last : first);
+    from = a.reversed[seg] ? first : last;
+  }
+  delta += problem.cost(from, at(p[3] + 1));
+  for (int k = 0; k < 4; ++k) delta -= problem.cost(at(p[k]), at(p[k] + 1));
+  return delta;
+}
+
+void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]) {
+  const int n = tour.size();
+  for (int c = 0; c < 4; ++c) ends[2 * c] = tour.at(p[c]), ends[2 * c + 1] = tour.at((p[c] + 1) % n);
+}
+
+std::vector<Arrangement> arrangements_replacing_every_cut() {
+  std::vector<Arrangement> all;
+  int order[3] = {0, 1, 2};
+  do {
+    for (int bits = 0; bits < 8; ++bits) {
+      Arrangement a{};
+      for (int k = 0; k < 3; ++k) a.order[k] = order[k], a.reversed[order[k]] = (bits >> k) & 1;
+      if (replaces_every_cut(a)) all.push_back(a);
+    }
+  } while (std::next_permutation(order, order + 3));
+  return all;
+}
+
+void arrange(ArrayTour& tour, const int p[4], const Arrangement& a) {
+  struct Slot {
+    int segment, length;
+    bool reversed;
+  };
+  Slot slots[3];
+  for (int k = 0; k < 3; ++k) slots[k] = {k, p[k + 1] - p[k], false};
+  auto start = [&](int slot) {
+    int pos = p[0] + 1;
+    for (int k = 0; k < slot; ++k) pos += slots[k].length;
+    return pos;
+  };
+  auto flip = [&](int i, int j) {  // reverse slots i..j
+    tour.reverse_run(tour.at(start(i)), tour.at(start(j) + slots[j].length - 1));
+    std::reverse(slots + i, slots + j + 1);
+    for (int k = i; k <= j; ++k) slots[k].reversed = !slots[k].reversed;
+  };
+  for (int i = 0; i < 3; ++i) {
+    int j = i;
+    while (slots[j].segment != a.order[i]) ++j;
+    if (j != i) flip(i, j);
+    if (slots[i].reversed != a.reversed[a.order[i]]) flip(i, i);
+  }
+}
+
+bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng,
+                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta) {
+  const int n = tour.size();
+  std::vector<int> positions(n);
+  for (int i = 0; i < n; ++i) positions[i] = i;
+  auto length = [&](int i) { return problem.cost(tour.at(i), tour.at((i + 1) % n)); };
+  int pool = std::min(n, 12);
+  if (problem.has_dummy()) {  // the dummy's untied edge goes first in the pool
+    const int d = tour.pos(problem.size() - 1);
+    const int free_edge = problem.is_fixed(tour.at(d), tour.at((d + 1) % n)) ? (d + n - 1) % n : d;
+    std::swap(positions[0], positions[free_edge]);
+    std::nth_element(positions.begin() + 1, positions.begin() + (pool - 1), positions.end(),
+                     [&](int a, int b) { return length(a) > length(b); });
+  } else {
+    std::nth_element(positions.begin(), positions.begin() + (pool - 1), positions.end(),
+                     [&](int a, int b) { return length(a) > length(b); });
+  }
+  double best = 1e300;
+  int p[4];
+  const Arrangement* best_arrangement = nullptr;
+  for (int draw = 0; draw < 4; ++draw) {
+    int q[4];
+    for (int c = 0; c < 4; ++c) {  // four distinct positions of the pool
+      std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(pool - c))]);
+      q[c] = positions[c];
+    }
+    std::sort(q, q + 4);
+    bool fixed = false;  // only on tiny fields, where the pool is every edge
+    for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(q[c]), tour.at((q[c] + 1) % n));
+    if (fixed) continue;
+    for (const auto& a : arrangements) {
+      if (keeps_a_cut_edge(tour, q, a)) continue;
+      const double d = arrangement_delta(problem, tour, q, a);
+      if (d < best) best = d, best_arrangement = &a, std::copy(q, q + 4, p);
+    }
+  }
+  if (!best_arrangement) return false;
+  cut_ends(tour, p, ends);
+  *delta = best;
+  arrange(tour, p, *best_arrangement);
+  return true;
+}
+
+}  // namespace romie::planner

@@ -1,0 +1,121 @@
+#include "planner/kicks.h"
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "planner/construction.h"
+#include "test_sites.h"
+
+namespace romie::planner {
+namespace {
+
+// the tour that arrangement `a` of the segments cut after positions p should give, built plainly
+std::vector<int> rearranged(const std::vector<int>& tour, const int p[4], const Arrangement& a) {
+  std::vector<int> out(tour.begin(), tour.begin() + p[0] + 1);
+  for (int k = 0; k < 3; ++k) {
+    const int s = a.order[k];
+    std::vector<int> seg(tour.begin() + p[s] + 1, tour.begin() + p[s + 1] + 1);
+    if (a.reversed[s]) std::reverse(seg.begin(), seg.end());
+    out.insert(out.end(), seg.begin(), seg.end());
+  }
+  out.insert(out.end(), tour.begin() + p[3] + 1, tour.end());
+  return out;
+}
+
+std::set<std::pair<int, int>> edges(const std::vector<int>& tour) {
+  std::set<std::pair<int, int>> e;
+  for (size_t i = 0; i < tour.size(); ++i) {
+    const int a = tour[i], b = tour[(i + 1) % tour.size()];
+    e.insert({std::min(a, b), std::max(a, b)});
+  }
+  return e;
+}
+
+TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
+  std::vector<int> tour(12);
+  for (int i = 0; i < 12; ++i) tour[i] = i;
+  const int p[4] = {1, 4, 6, 10};
+  const auto old_edges = edges(tour);
+  std::set<std::vector<int>> expected;  // by brute force over all 48 orders and orientations
+  int order[3] = {0, 1, 2};
+  do {
+    for (int bits = 0; bits < 8; ++bits) {
+      Arrangement a{};
+      for (int k = 0; k < 3; ++k) a.order[k] = order[k], a.reversed[k] = (bits >> k) & 1;
+      const auto t = rearranged(tour, p, a);
+      bool kept = false;
+      for (int c = 0; c < 4; ++c) kept |= edges(t).count({p[c], (p[c] + 1) % 12}) > 0;
+      if (!kept) expected.insert(t);
+    }
+  } while (std::next_permutation(order, order + 3));
+  std::set<std::vector<int>> listed;
+  for (const auto& a : arrangements_replacing_every_cut()) listed.insert(rearranged(tour, p, a));
+  EXPECT_EQ(listed, expected);
+  EXPECT_EQ(arrangements_replacing_every_cut().size(), 25u);
+  EXPECT_EQ(listed.count(rearranged(tour, p, kDoubleBridge)), 1u);
+}
+
+TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
+  const SiteSet sites = testing::random_planar(40, 3);
+  const Problem problem(sites, ProblemSpec{});
+  const std::vector<int> start = path_cheapest_arc(problem);
+  std::mt19937_64 rng(5);
+  for (const auto& a : arrangements_replacing_every_cut()) {
+    for (int draw = 0; draw < 5; ++draw) {
+      int p[4];
+      segment_cuts(problem.size(), rng, p);
+      if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
+      ArrayTour tour(start);
+      const double delta = arrangement_delta(problem, tour, p, a);
+      arrange(tour, p, a);
+      EXPECT_EQ(tour.nodes(), rearranged(start, p, a));
+      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+      tour.undo_journal();
+      EXPECT_EQ(tour.nodes(), start);
+    }
+  }
+}
+
+TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
+  const SiteSet sites = testing::random_planar(200, 8);
+  for (Objective objective : {Objective::Closed, Objective::Open}) {
+    ProblemSpec spec;
+    spec.objective = objective;
+    const Problem problem(sites, spec);
+    const std::vector<int> start = path_cheapest_arc(problem);
+    const int n = problem.size();
+    std::vector<double> lengths;
+    for (int i = 0; i < n; ++i) lengths.push_back(problem.cost(start[i], start[(i + 1) % n]));
+    std::sort(lengths.rbegin(), lengths.rend());
+    const double twelfth = lengths[11];
+    std::mt19937_64 rng(9);
+    int free_end_cuts = 0;
+    for (int kick = 0; kick < 40; ++kick) {
+      ArrayTour tour(start);
+      int ends[8];
+      double delta = 0;
+      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), ends, &delta));
+      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+      const auto before = edges(start), after = edges(tour.nodes());
+      for (int c = 0; c < 4; ++c) {
+        const int u = ends[2 * c], v = ends[2 * c + 1];
+        EXPECT_EQ(before.count({std::min(u, v), std::max(u, v)}), 1u);
+        EXPECT_EQ(after.count({std::min(u, v), std::max(u, v)}), 0u);
+        const bool free_end = problem.has_dummy() && std::max(u, v) == n - 1;
+        free_end_cuts += free_end;
+        if (!free_end) {
+          EXPECT_GE(problem.cost(u, v), twelfth);
+        }
+      }
+    }
+    if (objective == Objective::Open) {
+      EXPECT_GT(free_end_cuts, 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace romie::planner
