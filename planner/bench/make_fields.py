@@ -10,7 +10,8 @@ uniform in a 5 km x 50 m strip; ring600: a 1 km circle with 5 m jitter. One seed
 
 Also clustered_400_1 and clustered_400_6 (10 Gaussian clusters, sigma 60 m, centres uniform in
 a 5 km square, each from its own random.Random(seed)): the two fields of data/fields/ that the
-planner tests use.
+planner tests use; and c700 (20 clusters, sigma 100 m, centres uniform in a 10 km square,
+random.Random(5)).
 """
 import math
 import os
@@ -44,6 +45,9 @@ def main():
         centres = [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(10)]
         write(out, f"clustered_400_{seed}",
               [(c[0] + r.gauss(0, 60), c[1] + r.gauss(0, 60)) for c in (r.choice(centres) for _ in range(400))])
+    r = random.Random(5)
+    centres = [(r.uniform(0, 10000), r.uniform(0, 10000)) for _ in range(20)]
+    write(out, "c700", [(c[0] + r.gauss(0, 100), c[1] + r.gauss(0, 100)) for c in (r.choice(centres) for _ in range(700))])
 
 
 if __name__ == "__main__":
