@@ -53,7 +53,8 @@ struct IteratedLkOptions {
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
 // rearrangements at the longest edges; kicks.h), each kept only if LK brings the tour back no
-// longer than before
+// longer than before. Up to 2000 nodes the kicks are split between two independent trials
+// from that optimum and the shorter result is kept
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,

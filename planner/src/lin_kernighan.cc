@@ -187,28 +187,20 @@ long default_kicks(const Problem& problem) {
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 
-std::vector<int> iterated_lin_kernighan(const Problem& problem,
-                                        const std::vector<std::vector<int>>& candidates,
-                                        const std::vector<int>& initial, const IteratedLkOptions& options,
-                                        long* kicks_done) {
+namespace {
+
+constexpr int kTwoTrialsMaxNodes = 2000;
+
+// kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
+long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
+                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline) {
   const int n = problem.size();
-  ArrayTour tour(initial);
-  LinKernighan lk(problem, candidates);
-  lk.activate_all(tour);
-  lk.optimize(tour);
-  tour.clear_journal();
-  if (n < 8) {
-    if (kicks_done) *kicks_done = 0;
-    return tour.nodes();
-  }
-  std::mt19937_64 rng(options.seed);
-  const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
-  Deadline deadline(options.time_limit_s);
-  long k = 0;
+  std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
   // one kick in 8 cuts at long edges (measured on clustered, uniform and the Ity fields); above
   // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
+  long k = 0;
   for (; k < budget; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
     // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
@@ -234,8 +226,43 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     if (delta - gain > 1e-7) tour.undo_journal();
     tour.clear_journal();
   }
+  return k;
+}
+
+}  // namespace
+
+std::vector<int> iterated_lin_kernighan(const Problem& problem,
+                                        const std::vector<std::vector<int>>& candidates,
+                                        const std::vector<int>& initial, const IteratedLkOptions& options,
+                                        long* kicks_done) {
+  const int n = problem.size();
+  ArrayTour tour(initial);
+  LinKernighan lk(problem, candidates);
+  lk.activate_all(tour);
+  lk.optimize(tour);
+  tour.clear_journal();
+  if (n < 8) {
+    if (kicks_done) *kicks_done = 0;
+    return tour.nodes();
+  }
+  // up to 2000 nodes, two independent trials from the same local optimum, half the budget (and
+  // time) each, the shorter kept: runs can settle in different orders of a clustered field or at
+  // different ends of an open route, and two halves beat one whole there (seeds 1-5: c1000 open
+  // 0.47 % -> 0.06 % above the best found, ity_500 open 0.09 % -> 0.05 %) while matching it on
+  // uniform fields. At 10 000 sites the halves were 0.04 % longer, so large fields keep one trial
+  const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
+  if (n > kTwoTrialsMaxNodes) {
+    const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s));
+    if (kicks_done) *kicks_done = k;
+    return tour.nodes();
+  }
+  const Deadline whole(options.time_limit_s), first_half(options.time_limit_s / 2);
+  ArrayTour second(tour.nodes());
+  long k = kick_until(problem, candidates, lk, tour, options.seed, budget / 2, first_half);
+  // the second trial's seed: the first plus splitmix64's increment, so the streams differ
+  k += kick_until(problem, candidates, lk, second, options.seed + 0x9E3779B97F4A7C15ULL, budget - budget / 2, whole);
   if (kicks_done) *kicks_done = k;
-  return tour.nodes();
+  return problem.tour_cost(second.nodes()) < problem.tour_cost(tour.nodes()) - 1e-7 ? second.nodes() : tour.nodes();
 }
 
 }  // namespace romie::planner
