@@ -10,8 +10,9 @@ uniform in a 5 km x 50 m strip; ring600: a 1 km circle with 5 m jitter. One seed
 
 Also clustered_400_1 and clustered_400_6 (10 Gaussian clusters, sigma 60 m, centres uniform in
 a 5 km square, each from its own random.Random(seed)): the two fields of data/fields/ that the
-planner tests use; and c700 (20 clusters, sigma 100 m, centres uniform in a 10 km square,
-random.Random(5)).
+planner tests use; c700 (20 clusters, sigma 100 m, centres uniform in a 10 km square,
+random.Random(5)); c1500_40 (40 clusters, sigma 30 m, 8 km square, random.Random(31)) and
+c1200_5 (5 wide clusters, sigma 200 m, 6 km square, random.Random(32)).
 """
 import math
 import os
@@ -48,6 +49,10 @@ def main():
     r = random.Random(5)
     centres = [(r.uniform(0, 10000), r.uniform(0, 10000)) for _ in range(20)]
     write(out, "c700", [(c[0] + r.gauss(0, 100), c[1] + r.gauss(0, 100)) for c in (r.choice(centres) for _ in range(700))])
+    for name, n, k, sigma, side, seed in (("c1500_40", 1500, 40, 30, 8000, 31), ("c1200_5", 1200, 5, 200, 6000, 32)):
+        r = random.Random(seed)
+        centres = [(r.uniform(0, side), r.uniform(0, side)) for _ in range(k)]
+        write(out, name, [(c[0] + r.gauss(0, sigma), c[1] + r.gauss(0, sigma)) for c in (r.choice(centres) for _ in range(n))])
 
 
 if __name__ == "__main__":
