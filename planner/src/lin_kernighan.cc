@@ -198,7 +198,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
   // one kick in 8 cuts at long edges (measured on clustered, uniform and the Ity fields); above
-  // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 50 % slower
+  // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 30-50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
   long k = 0;
   for (; k < budget; ++k) {
