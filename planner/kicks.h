@@ -28,6 +28,9 @@ std::vector<Arrangement> arrangements_replacing_every_cut();
 // the change in tour cost that arrangement `a` of the segments cut after positions p makes
 double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a);
 
+// whether one of the edges cut after positions p is the tied edge
+bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4]);
+
 // applies arrangement `a` with at most six journaled reversals
 void arrange(ArrayTour& tour, const int p[4], const Arrangement& a);
 

@@ -6,46 +6,33 @@ namespace romie::planner {
 
 namespace {
 
-// whether none of the four cut edges survives arrangement `a` (a cut edge joins the end of one
-// segment, or R, to the start of the next in the original order)
-bool replaces_every_cut(const Arrangement& a) {
-  // the joins of the new order as (left, right) end ids: segment k starts at 2k and ends at 2k+1,
-  // R ends at -1 and starts again (after S2) at 6
-  int prev = -1;
-  for (int k = 0; k <= 3; ++k) {
-    int in = 6, out = 6;
-    if (k < 3) {
-      const int seg = a.order[k];
-      in = a.reversed[seg] ? 2 * seg + 1 : 2 * seg;
-      out = a.reversed[seg] ? 2 * seg : 2 * seg + 1;
-    }
-    // an original edge joins end 2j+1 (or -1) to start 2j+2, in either direction
-    const int lo = std::min(prev, in), hi = std::max(prev, in);
-    if (hi == lo + 1 && (lo == -1 || lo % 2 != 0)) return false;
-    prev = out;
-  }
-  return true;
-}
-
-// whether arrangement `a` joins again two nodes whose edge it cuts, as it does when a segment or
-// R is a single node (turning one node changes nothing)
-bool keeps_a_cut_edge(const ArrayTour& tour, const int p[4], const Arrangement& a) {
+// calls f(u, v) for each of the four joins arrangement `a` makes, R's end to R's start
+template <class F>
+void for_each_join(const ArrayTour& tour, const int p[4], const Arrangement& a, F f) {
   const int n = tour.size();
   auto at = [&](int i) { return tour.at(i % n); };
-  auto is_cut = [&](int u, int v) {
-    for (int c = 0; c < 4; ++c) {
-      const int x = at(p[c]), y = at(p[c] + 1);
-      if ((u == x && v == y) || (u == y && v == x)) return true;
-    }
-    return false;
-  };
   int from = at(p[0]);
   for (int k = 0; k < 3; ++k) {
     const int seg = a.order[k], first = at(p[seg] + 1), last = at(p[seg + 1]);
-    if (is_cut(from, a.reversed[seg] ? last : first)) return true;
+    f(from, a.reversed[seg] ? last : first);
     from = a.reversed[seg] ? first : last;
   }
-  return is_cut(from, at(p[3] + 1));
+  f(from, at(p[3] + 1));
+}
+
+// whether arrangement `a` joins again two nodes whose edge it cuts. When R and every segment
+// hold two nodes or more, these are the arrangements that keep a cut edge in place; a one-node
+// piece adds some, since turning one node changes nothing
+bool keeps_a_cut_edge(const ArrayTour& tour, const int p[4], const Arrangement& a) {
+  const int n = tour.size();
+  bool kept = false;
+  for_each_join(tour, p, a, [&](int u, int v) {
+    for (int c = 0; c < 4; ++c) {
+      const int x = tour.at(p[c]), y = tour.at((p[c] + 1) % n);
+      kept |= (u == x && v == y) || (u == y && v == x);
+    }
+  });
+  return kept;
 }
 
 }  // namespace
@@ -72,17 +59,17 @@ void segment_cuts(int n, std::mt19937_64& rng, int p[4]) {
 
 double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a) {
   const int n = tour.size();
-  auto at = [&](int i) { return tour.at(i % n); };
   double delta = 0;
-  int from = at(p[0]);
-  for (int k = 0; k < 3; ++k) {
-    const int seg = a.order[k], first = at(p[seg] + 1), last = at(p[seg + 1]);
-    delta += problem.cost(from, a.reversed[seg] ? last : first);
-    from = a.reversed[seg] ? first : last;
-  }
-  delta += problem.cost(from, at(p[3] + 1));
-  for (int k = 0; k < 4; ++k) delta -= problem.cost(at(p[k]), at(p[k] + 1));
+  for_each_join(tour, p, a, [&](int u, int v) { delta += problem.cost(u, v); });
+  for (int k = 0; k < 4; ++k) delta -= problem.cost(tour.at(p[k]), tour.at((p[k] + 1) % n));
   return delta;
+}
+
+bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4]) {
+  const int n = tour.size();
+  bool fixed = false;
+  for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
+  return fixed;
 }
 
 void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]) {
@@ -91,13 +78,18 @@ void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]) {
 }
 
 std::vector<Arrangement> arrangements_replacing_every_cut() {
+  // judged on a sample tour whose R and segments all hold at least two nodes
+  std::vector<int> nodes(12);
+  for (int i = 0; i < 12; ++i) nodes[i] = i;
+  const ArrayTour sample(nodes, false);
+  const int p[4] = {1, 4, 6, 10};
   std::vector<Arrangement> all;
   int order[3] = {0, 1, 2};
   do {
     for (int bits = 0; bits < 8; ++bits) {
       Arrangement a{};
       for (int k = 0; k < 3; ++k) a.order[k] = order[k], a.reversed[order[k]] = (bits >> k) & 1;
-      if (replaces_every_cut(a)) all.push_back(a);
+      if (!keeps_a_cut_edge(sample, p, a)) all.push_back(a);
     }
   } while (std::next_permutation(order, order + 3));
   return all;
@@ -134,17 +126,16 @@ bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rn
   std::vector<int> positions(n);
   for (int i = 0; i < n; ++i) positions[i] = i;
   auto length = [&](int i) { return problem.cost(tour.at(i), tour.at((i + 1) % n)); };
-  int pool = std::min(n, 12);
-  if (problem.has_dummy()) {  // the dummy's untied edge goes first in the pool
+  const int pool = std::min(n, 12);
+  int first = 0;  // on an open route the dummy's untied edge goes first, the longest after it
+  if (problem.has_dummy()) {
     const int d = tour.pos(problem.size() - 1);
     const int free_edge = problem.is_fixed(tour.at(d), tour.at((d + 1) % n)) ? (d + n - 1) % n : d;
     std::swap(positions[0], positions[free_edge]);
-    std::nth_element(positions.begin() + 1, positions.begin() + (pool - 1), positions.end(),
-                     [&](int a, int b) { return length(a) > length(b); });
-  } else {
-    std::nth_element(positions.begin(), positions.begin() + (pool - 1), positions.end(),
-                     [&](int a, int b) { return length(a) > length(b); });
+    first = 1;
   }
+  std::nth_element(positions.begin() + first, positions.begin() + (pool - 1), positions.end(),
+                   [&](int a, int b) { return length(a) > length(b); });
   double best = 1e300;
   int p[4];
   const Arrangement* best_arrangement = nullptr;
@@ -155,9 +146,7 @@ bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rn
       q[c] = positions[c];
     }
     std::sort(q, q + 4);
-    bool fixed = false;  // only on tiny fields, where the pool is every edge
-    for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(q[c]), tour.at((q[c] + 1) % n));
-    if (fixed) continue;
+    if (cuts_tied_edge(problem, tour, q)) continue;  // only on tiny fields, where the pool is every edge
     for (const auto& a : arrangements) {
       if (keeps_a_cut_edge(tour, q, a)) continue;
       const double d = arrangement_delta(problem, tour, q, a);

@@ -213,10 +213,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
     } else {
       if (rng() & 1) spatial_cuts(tour, candidates, rng, p);
       else segment_cuts(n, rng, p);
-      if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
-      bool fixed = false;
-      for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
-      if (fixed) continue;
+      if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3] || cuts_tied_edge(problem, tour, p)) continue;
       delta = arrangement_delta(problem, tour, p, kDoubleBridge);
       cut_ends(tour, p, ends);
       arrange(tour, p, kDoubleBridge);

@@ -38,7 +38,6 @@ TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
   std::vector<int> tour(12);
   for (int i = 0; i < 12; ++i) tour[i] = i;
   const int p[4] = {1, 4, 6, 10};
-  const auto old_edges = edges(tour);
   std::set<std::vector<int>> expected;  // by brute force over all 48 orders and orientations
   int order[3] = {0, 1, 2};
   do {
@@ -46,8 +45,9 @@ TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
       Arrangement a{};
       for (int k = 0; k < 3; ++k) a.order[k] = order[k], a.reversed[k] = (bits >> k) & 1;
       const auto t = rearranged(tour, p, a);
+      const auto new_edges = edges(t);
       bool kept = false;
-      for (int c = 0; c < 4; ++c) kept |= edges(t).count({p[c], (p[c] + 1) % 12}) > 0;
+      for (int c = 0; c < 4; ++c) kept |= new_edges.count({p[c], (p[c] + 1) % 12}) > 0;
       if (!kept) expected.insert(t);
     }
   } while (std::next_permutation(order, order + 3));
