@@ -10,9 +10,11 @@ target_link_libraries(romie_dep_geographiclib INTERFACE ${GEOGRAPHICLIB_LIBRARY}
 add_library(GeographicLib::GeographicLib ALIAS romie_dep_geographiclib)
 
 find_package(lemon REQUIRED CONFIG)
+# Debian's LEMON is a static library built with GLPK behind its LP interface (lemon/glpk.h)
+find_library(GLPK_LIBRARY NAMES glpk REQUIRED)
 add_library(romie_dep_lemon INTERFACE)
 target_include_directories(romie_dep_lemon SYSTEM INTERFACE ${LEMON_INCLUDE_DIRS})
-target_link_libraries(romie_dep_lemon INTERFACE ${LEMON_LIBRARIES})
+target_link_libraries(romie_dep_lemon INTERFACE ${LEMON_LIBRARIES} ${GLPK_LIBRARY})
 add_library(LEMON::lemon ALIAS romie_dep_lemon)
 
 if(ROMIE_BUILD_TESTS)

@@ -18,6 +18,7 @@ add_library(romie_planner
   src/savings.cc
   src/sites.cc
   src/solve_context.cc
+  src/subtour_bound.cc
   src/sweep.cc
 )
 add_library(romie::planner ALIAS romie_planner)

@@ -33,6 +33,7 @@ struct PlanResult {
   std::vector<int> order;  // site indices, start first (and the path end last)
   double length = 0;       // in the metric (exact geodesic metres for geodesic)
   std::optional<double> lower_bound;
+  std::string bound_method;  // how lower_bound was proven (subtour_bound.h); empty without one
   bool proven_optimal = false;
   long iterations = 0;
   double time_s = 0;        // the solver's wall time

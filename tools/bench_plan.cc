@@ -10,6 +10,7 @@
 
 #include "planner/input_error.h"
 #include "planner/held_karp_bound.h"
+#include "planner/subtour_bound.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 
@@ -87,7 +88,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
       // the bound once per dataset and objective
       const planner::Problem bound_problem(sites, base.spec);
       planner::SolveContext bound_context(bound_problem);
-      const double lower_bound = planner::route_lower_bound(bound_problem, bound_context.ascent());
+      const double lower_bound = planner::best_route_bound(bound_problem, bound_context, {}).value;
       std::optional<double> ref;
       bool ref_optimal = false;
       for (const auto& r : reference)

@@ -37,6 +37,7 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   if (r.lower_bound) {
     j["lower_bound_m"] = round_to(*r.lower_bound, 1e-3);
     j["gap_to_bound_pct"] = round_to(100.0 * (r.length - *r.lower_bound) / std::max(*r.lower_bound, 1e-12), 1e-4);
+    j["bound_method"] = r.bound_method;
   } else {
     j["lower_bound_m"] = nullptr;
   }

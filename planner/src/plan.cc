@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "planner/input_error.h"
+#include "planner/subtour_bound.h"
 
 namespace romie::planner {
 
@@ -38,9 +39,12 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   out.duplicates = sites.duplicates;
   if (out.proven_optimal) {
     out.lower_bound = out.length;
+    out.bound_method = "proven_by_solver";
   } else if (request.lower_bound) {
     const Deadline bound_clock(1e300);
-    out.lower_bound = std::min(route_lower_bound(problem, context.ascent()), out.length);
+    const RouteBound bound = best_route_bound(problem, context, r.tour);
+    out.lower_bound = std::min(bound.value, out.length);
+    out.bound_method = bound.method;
     out.bound_time_s = bound_clock.elapsed();
   }
   return out;

@@ -1,0 +1,260 @@
+#include "planner/subtour_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <unordered_set>
+
+#include <lemon/list_graph.h>
+#include <lemon/glpk.h>
+#include <lemon/nagamochi_ibaraki.h>
+
+#include "planner/construction.h"
+
+namespace romie::planner {
+namespace {
+
+constexpr double kTol = 1e-6;
+constexpr double kScale = 1e7;
+
+// the programme: x_e in [0, 1] per edge, x(delta(i)) = 2 per node, x(delta(S)) >= 2 per cut
+class SubtourLp {
+ public:
+  explicit SubtourLp(const Problem& problem) : p_(problem), n_(problem.size()), node_cuts_(n_) {
+    lp_.messageLevel(lemon::GlpkLp::MESSAGE_NOTHING);
+    lp_.min();
+    for (int i = 0; i < n_; ++i) degree_.push_back(lp_.addRow(2, lemon::GlpkLp::Expr(), 2));
+  }
+
+  int columns() const { return static_cast<int>(edges_.size()); }
+  int cuts() const { return static_cast<int>(cut_rows_.size()); }
+
+  // the tied edge costs 0 here and is held at 1: the bound is on the route, which omits it
+  double cost(int u, int v) const { return p_.is_fixed(u, v) ? 0.0 : p_.cost(u, v); }
+
+  void add_edge(int u, int v) {
+    if (u == v || !have_.insert(key(u, v)).second) return;
+    lemon::GlpkLp::DualExpr column;
+    column += degree_[u];
+    column += degree_[v];
+    for (int k : crossed(u, v)) column += cut_rows_[k];
+    const lemon::GlpkLp::Col c = lp_.addCol(column, cost(u, v));
+    lp_.colLowerBound(c, p_.is_fixed(u, v) ? 1.0 : 0.0);
+    lp_.colUpperBound(c, 1.0);
+    edges_.push_back({u, v});
+    cols_.push_back(c);
+  }
+
+  // x(delta(S)) >= 2 for the cut between `side` and the rest
+  void add_cut(std::vector<int> side) {
+    if (2 * static_cast<int>(side.size()) > n_) side = complement(side);
+    std::sort(side.begin(), side.end());
+    if (!cut_sides_.insert(side).second) return;
+    std::vector<char> in(n_, 0);
+    for (int v : side) in[v] = 1;
+    lemon::GlpkLp::Expr row;
+    for (size_t e = 0; e < edges_.size(); ++e)
+      if (in[edges_[e].first] != in[edges_[e].second]) row += cols_[e];
+    const int k = cuts();
+    cut_rows_.push_back(lp_.addRow(2, row, lemon::GlpkLp::INF));
+    for (int v : side) node_cuts_[v].push_back(k);  // stays sorted: k grows
+  }
+
+  // after new cuts the last basis stays dual feasible (dual simplex), after new edges primal
+  // feasible (primal simplex)
+  bool solve(bool after_cuts) {
+    const auto status = after_cuts ? lp_.solveDual() : lp_.solvePrimal();
+    return status == lemon::GlpkLp::SOLVED && lp_.primalType() == lemon::GlpkLp::OPTIMAL;
+  }
+
+  // subtours of a disconnected support graph; else the runs of `tour` whose cut is below 2 (the
+  // LP's support mostly follows a good tour, so these find nearly every violated cut cheaply);
+  // else the global minimum cut (Nagamochi-Ibaraki), which decides whether any cut is below 2
+  std::vector<std::vector<int>> violated_cuts(const std::vector<int>& tour) const {
+    std::vector<std::vector<std::pair<int, double>>> support(n_);
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const double v = lp_.primal(cols_[e]);
+      if (v <= kTol) continue;
+      support[edges_[e].first].emplace_back(edges_[e].second, v);
+      support[edges_[e].second].emplace_back(edges_[e].first, v);
+    }
+    std::vector<int> root(n_);
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int u) {
+      while (root[u] != u) u = root[u] = root[root[u]];
+      return u;
+    };
+    for (int u = 0; u < n_; ++u)
+      for (const auto& [v, x] : support[u]) root[find(u)] = find(v);
+    std::vector<std::vector<int>> parts(n_);
+    for (int v = 0; v < n_; ++v) parts[find(v)].push_back(v);
+    std::vector<std::vector<int>> out;
+    for (auto& part : parts)
+      if (!part.empty()) out.push_back(std::move(part));
+    if (out.size() > 1) {
+      if (out.size() == 2) out.pop_back();  // both sides name the same cut
+      return out;
+    }
+    out.clear();
+
+    // runs tour[i .. i+len-1]: x(delta(S)) = 2|S| - 2 x(E(S)), grown one node at a time; each
+    // start keeps its most violated length
+    std::vector<int> pos(n_);
+    for (int k = 0; k < n_; ++k) pos[tour[k]] = k;
+    for (int i = 0; i < n_; ++i) {
+      double inside = 0, best = 2 - kTol;
+      int best_len = 0;
+      for (int len = 1; 2 * len <= n_; ++len) {
+        const int w = tour[(i + len - 1) % n_];
+        for (const auto& [z, x] : support[w]) {
+          const int offset = (pos[z] - i + n_) % n_;
+          if (offset < len - 1) inside += x;
+        }
+        const double cut = 2.0 * len - 2.0 * inside;
+        if (len >= 2 && cut < best) best = cut, best_len = len;
+      }
+      if (best_len == 0) continue;
+      std::vector<int> side;
+      for (int k = 0; k < best_len; ++k) side.push_back(tour[(i + k) % n_]);
+      out.push_back(std::move(side));
+    }
+    if (!out.empty()) return out;
+
+    // integral capacities (x scaled by 1e7): LEMON's Nagamochi-Ibaraki compares sums exactly
+    // and does not terminate on some fractional inputs
+    lemon::ListGraph g;
+    std::vector<lemon::ListGraph::Node> node(n_);
+    for (auto& v : node) v = g.addNode();
+    lemon::ListGraph::EdgeMap<long long> capacity(g);
+    for (int u = 0; u < n_; ++u)
+      for (const auto& [v, x] : support[u])
+        if (u < v) capacity[g.addEdge(node[u], node[v])] = std::llround(x * kScale);
+    lemon::NagamochiIbaraki<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> cut(g, capacity);
+    cut.run();
+    if (cut.minCutValue() >= (2 - kTol) * kScale) return out;
+    lemon::ListGraph::NodeMap<bool> in(g);
+    cut.minCutMap(in);
+    std::vector<int> side;
+    for (int v = 0; v < n_; ++v)
+      if (in[node[v]]) side.push_back(v);
+    out.push_back(std::move(side));
+    return out;
+  }
+
+  // the dual bound of the current solution over the complete graph, and the edges outside the
+  // programme whose reduced cost is negative (most negative first)
+  double price(std::vector<std::pair<double, std::pair<int, int>>>* entering) const {
+    std::vector<double> u(n_), y(cut_rows_.size()), reach(n_);
+    double bound = 0;
+    for (int i = 0; i < n_; ++i) u[i] = lp_.dual(degree_[i]), bound += 2 * u[i];
+    for (size_t k = 0; k < y.size(); ++k) y[k] = std::max(0.0, lp_.dual(cut_rows_[k])), bound += 2 * y[k];
+    // reduced cost c_ij - u_i - u_j - (y of the cuts the edge crosses) is at least
+    // c_ij - reach_i - reach_j, which skips almost every pair without touching the cut lists
+    for (int i = 0; i < n_; ++i) {
+      reach[i] = u[i];
+      for (int k : node_cuts_[i]) reach[i] += y[k];
+    }
+    entering->clear();
+    for (int i = 0; i < n_; ++i)
+      for (int j = i + 1; j < n_; ++j) {
+        const double c = cost(i, j);
+        const bool tied = p_.is_fixed(i, j);
+        if (!tied && c - reach[i] - reach[j] >= 0) continue;
+        double rc = c - u[i] - u[j];
+        for (int k : crossed(i, j)) rc -= y[k];
+        if (tied) bound += rc;  // held at 1
+        else if (rc < 0) {
+          bound += rc;  // x <= 1
+          if (rc < -kTol && !have_.count(key(i, j))) entering->push_back({rc, {i, j}});
+        }
+      }
+    std::sort(entering->begin(), entering->end());
+    return bound;
+  }
+
+ private:
+  static long long key(int u, int v) {
+    if (u > v) std::swap(u, v);
+    return static_cast<long long>(u) << 32 | static_cast<unsigned>(v);
+  }
+  std::vector<int> complement(const std::vector<int>& side) const {
+    std::vector<char> in(n_, 0);
+    for (int v : side) in[v] = 1;
+    std::vector<int> out;
+    for (int v = 0; v < n_; ++v)
+      if (!in[v]) out.push_back(v);
+    return out;
+  }
+  // the cuts edge u-v crosses: those holding exactly one of its ends
+  std::vector<int> crossed(int u, int v) const {
+    std::vector<int> out;
+    std::set_symmetric_difference(node_cuts_[u].begin(), node_cuts_[u].end(), node_cuts_[v].begin(),
+                                  node_cuts_[v].end(), std::back_inserter(out));
+    return out;
+  }
+
+  const Problem& p_;
+  int n_;
+  lemon::GlpkLp lp_;
+  std::vector<lemon::GlpkLp::Row> degree_, cut_rows_;
+  std::vector<std::vector<int>> node_cuts_;  // per node, the cuts whose stored side holds it
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<lemon::GlpkLp::Col> cols_;
+  std::unordered_set<long long> have_;
+  std::set<std::vector<int>> cut_sides_;
+};
+
+}  // namespace
+
+SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& graph, const std::vector<int>& tour,
+                                 const SubtourBoundOptions& options) {
+  SubtourBoundResult r;
+  const int n = problem.size();
+  if (n < 5 || n > kSubtourBoundMaxNodes || static_cast<int>(tour.size()) != n) return r;
+  SubtourLp lp(problem);
+  for (int i = 0; i < n; ++i) lp.add_edge(tour[i], tour[(i + 1) % n]);
+  for (int i = 0; i < n; ++i)
+    for (const auto& e : graph.adjacency[i]) lp.add_edge(i, e.first);
+
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, std::pair<int, int>>> entering;
+  bool priced_last = false, after_cuts = false;
+  for (r.rounds = 0; r.rounds < options.max_rounds; ++r.rounds) {
+    if (!lp.solve(after_cuts)) break;
+    priced_last = false;
+    const auto cuts = lp.violated_cuts(tour);
+    if (!cuts.empty()) {
+      for (const auto& side : cuts) lp.add_cut(side);
+      after_cuts = true;
+      continue;
+    }
+    best = std::max(best, lp.price(&entering));
+    priced_last = true;
+    if (entering.empty()) {
+      r.converged = true;
+      break;
+    }
+    // the most negative ones, up to one per node a round
+    for (size_t k = 0; k < entering.size() && static_cast<int>(k) < n; ++k)
+      lp.add_edge(entering[k].second.first, entering[k].second.second);
+    after_cuts = false;
+  }
+  if (!priced_last && lp.solve(after_cuts)) best = std::max(best, lp.price(&entering));
+  r.bound = std::isfinite(best) ? best : 0.0;
+  r.cuts = lp.cuts();
+  r.columns = lp.columns();
+  return r;
+}
+
+RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour) {
+  RouteBound b{route_lower_bound(problem, context.ascent()), "one_tree_ascent"};
+  if (problem.size() < 5 || problem.size() > kSubtourBoundMaxNodes) return b;
+  const std::vector<int> start = tour.empty() ? global_cheapest_arc(problem, context) : tour;
+  const SubtourBoundResult lp = subtour_bound(problem, context.candidate_graph(), start);
+  if (lp.bound > b.value) b = {lp.bound, "subtour_lp"};
+  return b;
+}
+
+}  // namespace romie::planner
