@@ -26,7 +26,7 @@ struct SubtourBoundOptions {
 struct SubtourBoundResult {
   double bound = 0;        // proven lower bound on the route cost (the tied edge not counted)
   bool converged = false;  // no violated cut and no negative reduced cost left
-  int rounds = 0;
+  int rounds = 0;  // programmes solved
   int cuts = 0;     // subtour constraints in the final programme
   int columns = 0;  // edges in the final programme
 };

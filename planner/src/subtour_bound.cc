@@ -221,7 +221,8 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   double best = -std::numeric_limits<double>::infinity();
   std::vector<std::pair<double, std::pair<int, int>>> entering;
   bool priced_last = false, after_cuts = false;
-  for (r.rounds = 0; r.rounds < options.max_rounds; ++r.rounds) {
+  for (int round = 0; round < options.max_rounds; ++round) {
+    ++r.rounds;
     if (!lp.solve(after_cuts)) break;
     priced_last = false;
     const auto cuts = lp.violated_cuts(tour);
@@ -241,7 +242,10 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
       lp.add_edge(entering[k].second.first, entering[k].second.second);
     after_cuts = false;
   }
-  if (!priced_last && lp.solve(after_cuts)) best = std::max(best, lp.price(&entering));
+  if (!priced_last) {  // stopped at the cap after adding cuts or edges: the final duals
+    ++r.rounds;
+    if (lp.solve(after_cuts)) best = std::max(best, lp.price(&entering));
+  }
   r.bound = std::isfinite(best) ? best : 0.0;
   r.cuts = lp.cuts();
   r.columns = lp.columns();

@@ -1,0 +1,121 @@
+#include "planner/subtour_bound.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planner/plan.h"
+#include "planner/sites.h"
+#include "test_sites.h"
+
+namespace romie::planner {
+namespace {
+
+double exact_length(const SiteSet& sites, const ProblemSpec& spec) {
+  PlanRequest r;
+  r.solver = "EXACT";
+  r.spec = spec;
+  r.lower_bound = false;
+  return plan(sites, r).length;
+}
+
+std::vector<int> default_tour(const SiteSet& sites, const Problem& p) {
+  PlanRequest r;
+  r.spec = ProblemSpec{p.objective(), p.metric(), p.start(), p.end()};
+  r.lower_bound = false;
+  return p.tour_from_order(plan(sites, r).order);
+}
+
+TEST(SubtourBound, NeverExceedsTheOptimumAndIsNoWeakerThanTheAscent) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const SiteSet sites = testing::random_planar(15, seed);
+    for (Objective o : {Objective::Closed, Objective::Open, Objective::Path}) {
+      ProblemSpec spec;
+      spec.objective = o;
+      spec.start = 3;
+      if (o == Objective::Path) spec.end = 11;
+      const Problem p(sites, spec);
+      SolveContext c(p);
+      const double opt = exact_length(sites, spec);
+      const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), default_tour(sites, p));
+      EXPECT_TRUE(lp.converged);
+      EXPECT_LE(lp.bound, opt * (1 + 1e-9)) << "seed " << seed << " " << to_string(o);
+      EXPECT_GE(lp.bound, route_lower_bound(p, c.ascent()) - 1e-6 * opt) << "seed " << seed << " " << to_string(o);
+    }
+  }
+}
+
+TEST(SubtourBound, IsThePerimeterOnACircle) {
+  const SiteSet sites = testing::circle(40);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  const double polygon = 40 * 2 * 500.0 * std::sin(M_PI / 40);
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), default_tour(sites, p));
+  EXPECT_NEAR(lp.bound, polygon, 1e-6 * polygon);
+}
+
+// ten tight clusters: a 1-tree links them with nine edges where a tour needs ten, and the ascent
+// charges for that only by raising whole clusters' penalties, which it does slowly; the
+// programme's cut around each cluster asks for two links directly
+TEST(SubtourBound, ChargesForEveryGroupLinkOnAClusteredField) {
+  const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_400_1.csv");
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  const double best_known = 26335.8;  // a 60000-kick tour (solvers_test.cc, clustered fields)
+  const double ascent = route_lower_bound(p, c.ascent());
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), default_tour(sites, p));
+  EXPECT_TRUE(lp.converged);
+  EXPECT_LT(ascent, 0.9 * best_known) << "the field no longer shows the ascent's weakness";
+  EXPECT_LE(lp.bound, best_known);
+  EXPECT_GE(lp.bound, 0.99 * best_known);
+  const RouteBound best = best_route_bound(p, c, {});  // from a greedy start instead
+  EXPECT_STREQ(best.method, "subtour_lp");
+  EXPECT_NEAR(best.value, lp.bound, 1e-6 * lp.bound) << "the optimum of the programme, whatever the start";
+}
+
+// a thin corridor: every cross-section is crossed twice, which no 1-tree sees
+TEST(SubtourBound, ProvesACorridorTourNearlyOptimal) {
+  SiteSet sites;
+  sites.source = "corridor";
+  sites.kind = CoordinateKind::Planar;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> along(0.0, 2000.0), across(0.0, 20.0);
+  for (int i = 0; i < 200; ++i) sites.a.push_back(along(rng)), sites.b.push_back(across(rng)), sites.line.push_back(i + 2);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  const std::vector<int> tour = default_tour(sites, p);
+  const double length = p.tour_cost(tour);
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), tour);
+  EXPECT_LE(lp.bound, length * (1 + 1e-9));
+  EXPECT_GE(lp.bound, 0.995 * length);
+  EXPECT_LT(route_lower_bound(p, c.ascent()), 0.97 * length) << "the corridor no longer shows the ascent's weakness";
+}
+
+TEST(SubtourBound, StaysValidWhenStoppedAfterOneRound) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const SiteSet sites = testing::random_planar(16, seed);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    SubtourBoundOptions one;
+    one.max_rounds = 1;
+    const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), default_tour(sites, p), one);
+    EXPECT_LE(lp.rounds, 2) << "one round, and one more solve for the final duals";
+    EXPECT_LE(lp.bound, exact_length(sites, ProblemSpec{}) * (1 + 1e-9));
+    EXPECT_GT(lp.bound, 0);
+  }
+}
+
+TEST(SubtourBound, PlanReportsItsMethod) {
+  const SiteSet sites = testing::random_planar(60, 3);
+  PlanRequest r;
+  const PlanResult out = plan(sites, r);
+  ASSERT_TRUE(out.lower_bound.has_value());
+  EXPECT_LE(*out.lower_bound, out.length);
+  EXPECT_TRUE(out.bound_method == "subtour_lp" || out.bound_method == "proven_by_solver") << out.bound_method;
+  r.lower_bound = false;
+  EXPECT_TRUE(plan(sites, r).bound_method.empty());
+}
+
+}  // namespace
+}  // namespace romie::planner
