@@ -6,7 +6,9 @@
 // Cutting planes on a sparse edge set: LEMON's LP interface (GLPK in Debian's build) solves over
 // the candidate edges and the given tour; each round adds the subtours of a disconnected support
 // graph or, once it is connected, every cut of its Gomory-Hu tree below 2; then the complete
-// graph is priced and edges of negative reduced cost join. The bound reported is the dual one,
+// graph is priced and edges of negative reduced cost join. Blossom inequalities (Padberg & Hong's
+// heuristic) then cut off fractional 2-matchings the subtour constraints allow, which takes the
+// bound past Held & Karp's. The bound reported is the dual one,
 // sum of duals times right-hand sides plus every negative reduced cost over the complete graph,
 // so it is a proven lower bound whenever the loop stops (round cap included).
 #pragma once
@@ -21,18 +23,26 @@ namespace romie::planner {
 
 struct SubtourBoundOptions {
   int max_rounds = 150;  // separation and pricing rounds; ity_1000 needs about 40
+  bool blossoms = true;  // also 2-matching (blossom) inequalities, Padberg & Hong's heuristic
+  // tailing off: stop adding cuts once the programme's value rose by less than tail_gain
+  // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve
+  int tail_rounds = 8;
+  double tail_gain = 1e-5;
 };
 
 struct SubtourBoundResult {
   double bound = 0;        // proven lower bound on the route cost (the tied edge not counted)
   bool converged = false;  // no violated cut and no negative reduced cost left
+  bool tailed_off = false;  // cuts stopped for tailing off (the bound is still proven)
   int rounds = 0;  // programmes solved
   int cuts = 0;     // subtour constraints in the final programme
+  int blossoms = 0;  // blossom inequalities in it
   int columns = 0;  // edges in the final programme
 };
 
-// sizes above which the programme is not attempted (complete-graph pricing is O(n^2))
-constexpr int kSubtourBoundMaxNodes = 3000;
+// sizes above which the programme is not attempted: its rounds grow with n (3 s at 2000 uniform
+// sites and 12 s at 3000 here, against 0.7 s at 1000), and pricing is O(n^2)
+constexpr int kSubtourBoundMaxNodes = 2000;
 
 // `tour`: any closed tour over the problem's nodes (its edges keep the first programme feasible)
 SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& graph, const std::vector<int>& tour,

@@ -22,7 +22,8 @@ constexpr double kScale = 1e7;
 // the programme: x_e in [0, 1] per edge, x(delta(i)) = 2 per node, x(delta(S)) >= 2 per cut
 class SubtourLp {
  public:
-  explicit SubtourLp(const Problem& problem) : p_(problem), n_(problem.size()), node_cuts_(n_) {
+  explicit SubtourLp(const Problem& problem)
+      : p_(problem), n_(problem.size()), node_cuts_(n_), node_blossoms_(n_), node_teeth_(n_) {
     lp_.messageLevel(lemon::GlpkLp::MESSAGE_NOTHING);
     lp_.min();
     for (int i = 0; i < n_; ++i) degree_.push_back(lp_.addRow(2, lemon::GlpkLp::Expr(), 2));
@@ -30,6 +31,7 @@ class SubtourLp {
 
   int columns() const { return static_cast<int>(edges_.size()); }
   int cuts() const { return static_cast<int>(cut_rows_.size()); }
+  int blossoms() const { return static_cast<int>(blossom_rows_.size()); }
 
   // the tied edge costs 0 here and is held at 1: the bound is on the route, which omits it
   double cost(int u, int v) const { return p_.is_fixed(u, v) ? 0.0 : p_.cost(u, v); }
@@ -40,6 +42,7 @@ class SubtourLp {
     column += degree_[u];
     column += degree_[v];
     for (int k : crossed(u, v)) column += cut_rows_[k];
+    for (int b : both_in_handle(u, v)) column += blossom_rows_[b];
     const lemon::GlpkLp::Col c = lp_.addCol(column, cost(u, v));
     lp_.colLowerBound(c, p_.is_fixed(u, v) ? 1.0 : 0.0);
     lp_.colUpperBound(c, 1.0);
@@ -64,15 +67,16 @@ class SubtourLp {
 
   // after new cuts the last basis stays dual feasible (dual simplex), after new edges primal
   // feasible (primal simplex)
+  double value() const { return lp_.primal(); }
+
   bool solve(bool after_cuts) {
     const auto status = after_cuts ? lp_.solveDual() : lp_.solvePrimal();
     return status == lemon::GlpkLp::SOLVED && lp_.primalType() == lemon::GlpkLp::OPTIMAL;
   }
 
   // subtours of a disconnected support graph; else the runs of `tour` whose cut is below 2 (the
-  // LP's support mostly follows a good tour, so these find nearly every violated cut cheaply);
-  // else the global minimum cut (Nagamochi-Ibaraki), which decides whether any cut is below 2
-  std::vector<std::vector<int>> violated_cuts(const std::vector<int>& tour) const {
+  // LP's support mostly follows a good tour, so these find nearly every violated cut cheaply)
+  std::vector<std::vector<int>> violated_runs(const std::vector<int>& tour) const {
     std::vector<std::vector<std::pair<int, double>>> support(n_);
     for (size_t e = 0; e < edges_.size(); ++e) {
       const double v = lp_.primal(cols_[e]);
@@ -120,17 +124,23 @@ class SubtourLp {
       for (int k = 0; k < best_len; ++k) side.push_back(tour[(i + k) % n_]);
       out.push_back(std::move(side));
     }
-    if (!out.empty()) return out;
+    return out;
+  }
 
+  // the global minimum cut of the support graph (Nagamochi-Ibaraki) if it is below 2: whether
+  // any subtour constraint is violated at all
+  std::vector<std::vector<int>> violated_min_cut() const {
+    std::vector<std::vector<int>> out;
     // integral capacities (x scaled by 1e7): LEMON's Nagamochi-Ibaraki compares sums exactly
     // and does not terminate on some fractional inputs
     lemon::ListGraph g;
     std::vector<lemon::ListGraph::Node> node(n_);
     for (auto& v : node) v = g.addNode();
     lemon::ListGraph::EdgeMap<long long> capacity(g);
-    for (int u = 0; u < n_; ++u)
-      for (const auto& [v, x] : support[u])
-        if (u < v) capacity[g.addEdge(node[u], node[v])] = std::llround(x * kScale);
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const double x = lp_.primal(cols_[e]);
+      if (x > kTol) capacity[g.addEdge(node[edges_[e].first], node[edges_[e].second])] = std::llround(x * kScale);
+    }
     lemon::NagamochiIbaraki<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> cut(g, capacity);
     cut.run();
     if (cut.minCutValue() >= (2 - kTol) * kScale) return out;
@@ -143,6 +153,96 @@ class SubtourLp {
     return out;
   }
 
+  // a blossom (2-matching inequality): handle H and an odd set T of disjoint edges with one end in
+  // H, x(E(H)) + x(T) <= |H| + (|T| - 1) / 2
+  struct Blossom {
+    std::vector<int> handle;
+    std::vector<std::pair<int, int>> teeth;
+  };
+
+  void add_blossom(Blossom b) {
+    std::sort(b.handle.begin(), b.handle.end());
+    std::sort(b.teeth.begin(), b.teeth.end());
+    std::vector<int> signature = b.handle;
+    signature.push_back(-1);
+    for (const auto& [u, v] : b.teeth) signature.push_back(u), signature.push_back(v);
+    if (!blossom_signatures_.insert(signature).second) return;
+    std::vector<char> in(n_, 0);
+    for (int v : b.handle) in[v] = 1;
+    std::unordered_set<long long> teeth;
+    for (const auto& [u, v] : b.teeth) teeth.insert(key(u, v));
+    lemon::GlpkLp::Expr row;
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const auto [u, v] = edges_[e];
+      if ((in[u] && in[v]) || teeth.count(key(u, v))) row += cols_[e];
+    }
+    const int k = static_cast<int>(blossom_rows_.size());
+    const double rhs = static_cast<double>(b.handle.size()) + (static_cast<double>(b.teeth.size()) - 1) / 2;
+    blossom_rows_.push_back(lp_.addRow(-lemon::GlpkLp::INF, row, rhs));
+    blossom_rhs_.push_back(rhs);
+    for (int v : b.handle) node_blossoms_[v].push_back(k);
+    for (const auto& [u, v] : b.teeth) node_teeth_[u].push_back({k, v}), node_teeth_[v].push_back({k, u});
+  }
+
+  // Padberg & Hong's heuristic: each component of the fractional edges is a handle, the edges at
+  // 1 leaving it are the teeth; an odd number of them (made disjoint by taking a node two teeth
+  // share into the handle) is a violated blossom
+  std::vector<Blossom> violated_blossoms() const {
+    std::vector<double> x(edges_.size());
+    for (size_t e = 0; e < edges_.size(); ++e) x[e] = lp_.primal(cols_[e]);
+    std::vector<int> root(n_);
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int u) {
+      while (root[u] != u) u = root[u] = root[root[u]];
+      return u;
+    };
+    std::vector<std::vector<int>> ones(n_);  // edges at 1, by end
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const auto [u, v] = edges_[e];
+      if (x[e] > kTol && x[e] < 1 - kTol) root[find(u)] = find(v);
+      else if (x[e] >= 1 - kTol) ones[u].push_back(static_cast<int>(e)), ones[v].push_back(static_cast<int>(e));
+    }
+    std::vector<std::vector<int>> parts(n_);
+    for (int v = 0; v < n_; ++v) parts[find(v)].push_back(v);
+    std::vector<Blossom> out;
+    std::vector<char> in(n_, 0);
+    for (auto& handle : parts) {
+      if (handle.size() < 3) continue;
+      for (int v : handle) in[v] = 1;
+      std::vector<int> teeth;
+      std::unordered_set<int> outside;
+      for (bool grown = true; grown;) {  // until no outside node holds two teeth
+        grown = false;
+        teeth.clear();
+        outside.clear();
+        for (size_t h = 0; h < handle.size() && !grown; ++h) {
+          const int v = handle[h];
+          for (int e : ones[v]) {
+            const int w = edges_[e].first == v ? edges_[e].second : edges_[e].first;
+            if (in[w]) continue;
+            if (!outside.insert(w).second) {
+              in[w] = 1, handle.push_back(w), grown = true;
+              break;
+            }
+            teeth.push_back(e);
+          }
+        }
+      }
+      double lhs = 0;
+      for (size_t e = 0; e < edges_.size(); ++e)
+        if (in[edges_[e].first] && in[edges_[e].second]) lhs += x[e];
+      for (int e : teeth) lhs += x[e];
+      const double rhs = static_cast<double>(handle.size()) + (static_cast<double>(teeth.size()) - 1) / 2;
+      if (teeth.size() >= 3 && teeth.size() % 2 == 1 && lhs > rhs + kTol) {
+        Blossom b{handle, {}};
+        for (int e : teeth) b.teeth.push_back(edges_[e]);
+        out.push_back(std::move(b));
+      }
+      for (int v : handle) in[v] = 0;
+    }
+    return out;
+  }
+
   // the dual bound of the current solution over the complete graph, and the edges outside the
   // programme whose reduced cost is negative (most negative first)
   double price(std::vector<std::pair<double, std::pair<int, int>>>* entering) const {
@@ -150,6 +250,10 @@ class SubtourLp {
     double bound = 0;
     for (int i = 0; i < n_; ++i) u[i] = lp_.dual(degree_[i]), bound += 2 * u[i];
     for (size_t k = 0; k < y.size(); ++k) y[k] = std::max(0.0, lp_.dual(cut_rows_[k])), bound += 2 * y[k];
+    // blossom rows are <=, so their duals are <= 0 and only raise reduced costs: the pruning
+    // below stays valid without them
+    std::vector<double> z(blossom_rows_.size());
+    for (size_t k = 0; k < z.size(); ++k) z[k] = std::min(0.0, lp_.dual(blossom_rows_[k])), bound += z[k] * blossom_rhs_[k];
     // reduced cost c_ij - u_i - u_j - (y of the cuts the edge crosses) is at least
     // c_ij - reach_i - reach_j, which skips almost every pair without touching the cut lists
     for (int i = 0; i < n_; ++i) {
@@ -164,6 +268,9 @@ class SubtourLp {
         if (!tied && c - reach[i] - reach[j] >= 0) continue;
         double rc = c - u[i] - u[j];
         for (int k : crossed(i, j)) rc -= y[k];
+        for (int k : both_in_handle(i, j)) rc -= z[k];
+        for (const auto& [k, partner] : node_teeth_[i])
+          if (partner == j) rc -= z[k];
         if (tied) bound += rc;  // held at 1
         else if (rc < 0) {
           bound += rc;  // x <= 1
@@ -187,6 +294,13 @@ class SubtourLp {
       if (!in[v]) out.push_back(v);
     return out;
   }
+  // the blossoms whose handle holds both ends of u-v
+  std::vector<int> both_in_handle(int u, int v) const {
+    std::vector<int> out;
+    std::set_intersection(node_blossoms_[u].begin(), node_blossoms_[u].end(), node_blossoms_[v].begin(),
+                          node_blossoms_[v].end(), std::back_inserter(out));
+    return out;
+  }
   // the cuts edge u-v crosses: those holding exactly one of its ends
   std::vector<int> crossed(int u, int v) const {
     std::vector<int> out;
@@ -204,6 +318,11 @@ class SubtourLp {
   std::vector<lemon::GlpkLp::Col> cols_;
   std::unordered_set<long long> have_;
   std::set<std::vector<int>> cut_sides_;
+  std::vector<lemon::GlpkLp::Row> blossom_rows_;
+  std::vector<double> blossom_rhs_;
+  std::vector<std::vector<int>> node_blossoms_;  // per node, the blossoms whose handle holds it
+  std::vector<std::vector<std::pair<int, int>>> node_teeth_;  // per node, (blossom, other end) of its teeth
+  std::set<std::vector<int>> blossom_signatures_;
 };
 
 }  // namespace
@@ -221,26 +340,38 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   double best = -std::numeric_limits<double>::infinity();
   std::vector<std::pair<double, std::pair<int, int>>> entering;
   bool priced_last = false, after_cuts = false;
+  std::vector<double> value;  // of each programme solved since the last pricing
   for (int round = 0; round < options.max_rounds; ++round) {
     ++r.rounds;
     if (!lp.solve(after_cuts)) break;
     priced_last = false;
-    const auto cuts = lp.violated_cuts(tour);
-    if (!cuts.empty()) {
+    value.push_back(lp.value());
+    const size_t tail = static_cast<size_t>(options.tail_rounds);
+    if (!r.tailed_off && tail > 0 && value.size() > tail &&
+        value.back() - value[value.size() - 1 - tail] < options.tail_gain * std::abs(value.back()))
+      r.tailed_off = true;
+    // the cheap separations first; the exact one (a global minimum cut) only when they find nothing
+    auto cuts = r.tailed_off ? std::vector<std::vector<int>>{} : lp.violated_runs(tour);
+    const auto blossoms =
+        cuts.empty() && options.blossoms && !r.tailed_off ? lp.violated_blossoms() : std::vector<SubtourLp::Blossom>{};
+    if (cuts.empty() && blossoms.empty() && !r.tailed_off) cuts = lp.violated_min_cut();
+    if (!cuts.empty() || !blossoms.empty()) {
       for (const auto& side : cuts) lp.add_cut(side);
+      for (const auto& b : blossoms) lp.add_blossom(b);
       after_cuts = true;
       continue;
     }
     best = std::max(best, lp.price(&entering));
     priced_last = true;
     if (entering.empty()) {
-      r.converged = true;
+      r.converged = !r.tailed_off;
       break;
     }
     // the most negative ones, up to one per node a round
     for (size_t k = 0; k < entering.size() && static_cast<int>(k) < n; ++k)
       lp.add_edge(entering[k].second.first, entering[k].second.second);
     after_cuts = false;
+    value.clear();  // new edges lower the value: the tail is measured over cut rounds only
   }
   if (!priced_last) {  // stopped at the cap after adding cuts or edges: the final duals
     ++r.rounds;
@@ -248,6 +379,7 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   }
   r.bound = std::isfinite(best) ? best : 0.0;
   r.cuts = lp.cuts();
+  r.blossoms = lp.blossoms();
   r.columns = lp.columns();
   return r;
 }

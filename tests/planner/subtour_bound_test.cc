@@ -28,6 +28,7 @@ std::vector<int> default_tour(const SiteSet& sites, const Problem& p) {
 }
 
 TEST(SubtourBound, NeverExceedsTheOptimumAndIsNoWeakerThanTheAscent) {
+  int with_blossoms = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
     const SiteSet sites = testing::random_planar(15, seed);
     for (Objective o : {Objective::Closed, Objective::Open, Objective::Path}) {
@@ -42,8 +43,33 @@ TEST(SubtourBound, NeverExceedsTheOptimumAndIsNoWeakerThanTheAscent) {
       EXPECT_TRUE(lp.converged);
       EXPECT_LE(lp.bound, opt * (1 + 1e-9)) << "seed " << seed << " " << to_string(o);
       EXPECT_GE(lp.bound, route_lower_bound(p, c.ascent()) - 1e-6 * opt) << "seed " << seed << " " << to_string(o);
+      with_blossoms += lp.blossoms > 0;
     }
   }
+  EXPECT_GE(with_blossoms, 4) << "the blossom rows should be exercised here";
+}
+
+// the subtour programme alone is the Held-Karp value; blossoms cut off the fractional
+// 2-matchings it allows and raise the bound on most fields
+TEST(SubtourBound, BlossomsRaiseTheBound) {
+  int raised = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const SiteSet sites = testing::random_planar(100, seed);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    const std::vector<int> tour = default_tour(sites, p);
+    SubtourBoundOptions plain;
+    plain.blossoms = false;
+    const SubtourBoundResult with = subtour_bound(p, c.candidate_graph(), tour);
+    const SubtourBoundResult without = subtour_bound(p, c.candidate_graph(), tour, plain);
+    EXPECT_EQ(without.blossoms, 0);
+    EXPECT_GE(with.bound, without.bound - 1e-6 * without.bound);
+    EXPECT_LE(with.bound, p.tour_cost(tour) * (1 + 1e-9));
+    // the ascent converges to the subtour programme's value on uniform fields
+    EXPECT_NEAR(without.bound, route_lower_bound(p, c.ascent()), 0.002 * without.bound);
+    raised += with.bound > without.bound * (1 + 1e-3);
+  }
+  EXPECT_GE(raised, 4);
 }
 
 TEST(SubtourBound, IsThePerimeterOnACircle) {
