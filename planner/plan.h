@@ -20,6 +20,7 @@ struct PlanRequest {
   std::string solver;  // empty: the default solver
   SolveOptions options;
   bool lower_bound = true;  // also compute the Held-Karp bound (reused from the solver when it ran one)
+  bool lp_bound = true;     // let the bound be the linear programme's where it is stronger (subtour_bound.h)
 };
 
 struct PlanResult {

@@ -55,6 +55,7 @@ struct RouteBound {
   double value = 0;
   const char* method = "";  // "subtour_lp" or "one_tree_ascent"
 };
-RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour);
+RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour,
+                            bool use_lp = true);
 
 }  // namespace romie::planner

@@ -41,6 +41,7 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   long effort = 0;
   bool no_bound = false;
+  std::string bound = "best";
 };
 
 int run_plan(const PlanArgs& a) {
@@ -60,6 +61,8 @@ int run_plan(const PlanArgs& a) {
   req.options.time_limit_s = a.time_limit;
   req.options.effort = a.effort;
   req.lower_bound = !a.no_bound;
+  if (a.bound != "best" && a.bound != "ascent") throw InputError("--bound", 0, "must be best or ascent, not '" + a.bound + "'");
+  req.lp_bound = a.bound == "best";
   const planner::PlanResult r = planner::plan(sites, req);
   const nlohmann::json answer = tools::plan_to_json(r, sites, a.seed);
   if (!a.out.empty()) tools::write_plan(a.out, r, sites, answer);
@@ -188,6 +191,10 @@ int main(int argc, char** argv) {
   p->add_option("--effort", plan.effort, "solver effort: kicks, moves, penalty rounds or episodes (0: default)");
   p->add_option("--out", plan.out, "also write the answer: .json, .csv waypoints or .geojson LineString");
   p->add_flag("--no-bound", plan.no_bound, "skip the Held-Karp lower bound");
+  p->add_option("--bound", plan.bound,
+                "best: the linear programme's bound up to 2000 sites where it is higher (subtour and blossom cuts); "
+                "ascent: the 1-tree ascent's only (faster)")
+      ->capture_default_str();
 
   BenchArgs bench;
   auto* b = app.add_subcommand("bench-plan", "benchmark solvers on site sets (prints a Markdown table)");

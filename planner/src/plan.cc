@@ -42,7 +42,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
     out.bound_method = "proven_by_solver";
   } else if (request.lower_bound) {
     const Deadline bound_clock(1e300);
-    const RouteBound bound = best_route_bound(problem, context, r.tour);
+    const RouteBound bound = best_route_bound(problem, context, r.tour, request.lp_bound);
     out.lower_bound = std::min(bound.value, out.length);
     out.bound_method = bound.method;
     out.bound_time_s = bound_clock.elapsed();

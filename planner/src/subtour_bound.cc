@@ -384,9 +384,10 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   return r;
 }
 
-RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour) {
+RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour,
+                            bool use_lp) {
   RouteBound b{route_lower_bound(problem, context.ascent()), "one_tree_ascent"};
-  if (problem.size() < 5 || problem.size() > kSubtourBoundMaxNodes) return b;
+  if (!use_lp || problem.size() < 5 || problem.size() > kSubtourBoundMaxNodes) return b;
   const std::vector<int> start = tour.empty() ? global_cheapest_arc(problem, context) : tour;
   const SubtourBoundResult lp = subtour_bound(problem, context.candidate_graph(), start);
   if (lp.bound > b.value) b = {lp.bound, "subtour_lp"};

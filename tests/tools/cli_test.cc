@@ -82,6 +82,16 @@ TEST(CliPlan, HonoursObjectiveStartEndAndSolver) {
   EXPECT_EQ(j["end"], 11);
 }
 
+TEST(CliPlan, NamesTheBoundAndLetsTheAscentAloneBeChosen) {
+  const std::string ity50 = std::string(ROMIE_DATA_DIR) + "/ity/ity_50.csv";
+  const auto best = nlohmann::json::parse(romie("plan " + ity50).out);
+  const auto ascent = nlohmann::json::parse(romie("plan " + ity50 + " --bound ascent").out);
+  EXPECT_EQ(best["bound_method"], "subtour_lp");
+  EXPECT_EQ(ascent["bound_method"], "one_tree_ascent");
+  EXPECT_GT(best["lower_bound_m"].get<double>(), ascent["lower_bound_m"].get<double>());
+  EXPECT_LE(best["lower_bound_m"].get<double>(), 18680.027);  // the optimum (data/ity/reference.csv)
+}
+
 TEST(CliPlan, WritesJsonCsvAndGeoJson) {
   const std::string dir = ::testing::TempDir();
   for (const std::string ext : {".json", ".csv", ".geojson"}) {
@@ -121,6 +131,7 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
       {"plan " + kIty20 + " --objective loop", "--objective: unknown objective 'loop'"},
       {"plan " + kIty20 + " --out plan.txt", "--out: unknown output type"},
       {"plan " + kIty20 + " --time-limit 0", "--time-limit: must be a positive"},
+      {"plan " + kIty20 + " --bound lp", "--bound: must be best or ascent, not 'lp'"},
       {"plan", "SITES is required"},
       {"fly", "subcommand"},
   };
