@@ -45,6 +45,9 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
     const RouteBound bound = best_route_bound(problem, context, r.tour, request.lp_bound);
     out.lower_bound = std::min(bound.value, out.length);
     out.bound_method = bound.method;
+    // bound <= optimum <= length: a bound that meets the length proves the answer optimal (never
+    // for geodesic lengths, whose bound is on the shorter chords)
+    if (out.length <= bound.value * (1 + 1e-9)) out.proven_optimal = true;
     out.bound_time_s = bound_clock.elapsed();
   }
   return out;

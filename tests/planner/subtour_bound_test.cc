@@ -132,6 +132,22 @@ TEST(SubtourBound, StaysValidWhenStoppedAfterOneRound) {
   }
 }
 
+TEST(SubtourBound, ProvesAnOpenRouteOnACircleOptimal) {
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  PlanRequest r;
+  r.spec = spec;
+  r.lp_bound = false;
+  const SiteSet sites = testing::circle(60);
+  const PlanResult ascent_only = plan(sites, r);
+  r.lp_bound = true;
+  const PlanResult with_lp = plan(sites, r);
+  EXPECT_FALSE(ascent_only.proven_optimal) << "the 1-tree ascent alone should not close this one";
+  EXPECT_TRUE(with_lp.proven_optimal);
+  EXPECT_EQ(with_lp.bound_method, "subtour_lp");
+  EXPECT_NEAR(*with_lp.lower_bound, with_lp.length, 1e-9 * with_lp.length);
+}
+
 TEST(SubtourBound, PlanReportsItsMethod) {
   const SiteSet sites = testing::random_planar(60, 3);
   PlanRequest r;
