@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct IteratedLkOptions {
   long kicks = 0;  // <= 0: the default budget for the problem's size
   double time_limit_s = 1e300;
   std::uint64_t seed = 1;
+  // a proven lower bound on the tour cost: kicking stops once the tour meets it (it is optimal)
+  double lower_bound = -std::numeric_limits<double>::infinity();
 };
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some

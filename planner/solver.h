@@ -12,6 +12,7 @@
 
 #include "planner/held_karp_bound.h"
 #include "planner/problem.h"
+#include "planner/subtour_bound.h"
 
 namespace romie::planner {
 
@@ -53,6 +54,10 @@ class SolveContext {
   // 5 alpha-nearest candidates of every node; for an open route every site also lists the dummy
   const std::vector<std::vector<int>>& alpha_candidates();
   bool has_ascent() const { return ascent_.has_value(); }
+  // the linear-programme bound (subtour_bound.h), solved on first use from `tour` (its runs seed
+  // the cuts; the value does not depend on it when the programme converges), or from the
+  // greedy tour when `tour` is empty
+  const SubtourBoundResult& subtour(const std::vector<int>& tour);
 
  private:
   const Problem& problem_;
@@ -61,7 +66,17 @@ class SolveContext {
   std::optional<CandidateGraph> graph_;
   std::optional<AscentResult> ascent_;
   std::optional<std::vector<std::vector<int>>> alpha_;
+  std::optional<SubtourBoundResult> subtour_;
 };
+
+// the strongest proven bound on the route cost (metres or deg1e5 units; the tied edge not
+// counted): the linear programme up to kSubtourBoundMaxNodes nodes, the 1-tree ascent above
+// (and wherever the ascent is higher). `tour`: see SolveContext::subtour
+struct RouteBound {
+  double value = 0;
+  const char* method = "";  // "subtour_lp" or "one_tree_ascent"
+};
+RouteBound best_route_bound(SolveContext& context, const std::vector<int>& tour, bool use_lp = true);
 
 enum class SolverFamily { FirstSolution, Metaheuristic, ReinforcementLearning, Exact, LinKernighan };
 const char* to_string(SolverFamily f);

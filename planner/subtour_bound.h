@@ -17,7 +17,6 @@
 
 #include "planner/held_karp_bound.h"
 #include "planner/problem.h"
-#include "planner/solver.h"
 
 namespace romie::planner {
 
@@ -38,6 +37,7 @@ struct SubtourBoundResult {
   int cuts = 0;     // subtour constraints in the final programme
   int blossoms = 0;  // blossom inequalities in it
   int columns = 0;  // edges in the final programme
+  std::vector<std::pair<int, int>> support;  // edges of positive value in its last solution
 };
 
 // sizes above which the programme is not attempted: its rounds grow with n (3 s at 2000 uniform
@@ -47,15 +47,5 @@ constexpr int kSubtourBoundMaxNodes = 2000;
 // `tour`: any closed tour over the problem's nodes (its edges keep the first programme feasible)
 SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& graph, const std::vector<int>& tour,
                                  const SubtourBoundOptions& options = {});
-
-// the strongest proven bound on the route cost (metres or deg1e5 units; the tied edge not
-// counted): the subtour programme up to kSubtourBoundMaxNodes nodes, the 1-tree ascent above
-// (and wherever the ascent is higher). `tour`: a tour to start from, or empty for a greedy one
-struct RouteBound {
-  double value = 0;
-  const char* method = "";  // "subtour_lp" or "one_tree_ascent"
-};
-RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour,
-                            bool use_lp = true);
 
 }  // namespace romie::planner

@@ -88,7 +88,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
       // the bound once per dataset and objective
       const planner::Problem bound_problem(sites, base.spec);
       planner::SolveContext bound_context(bound_problem);
-      const double lower_bound = planner::best_route_bound(bound_problem, bound_context, {}).value;
+      const double lower_bound = planner::best_route_bound(bound_context, {}).value;
       std::optional<double> ref;
       bool ref_optimal = false;
       for (const auto& r : reference)

@@ -193,7 +193,10 @@ constexpr int kTwoTrialsMaxNodes = 2000;
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
-                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline) {
+                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double lower_bound) {
+  // the tour's cost, kept up to date kick by kick, against the bound that proves it optimal
+  double cost = problem.tour_cost(tour.nodes());
+  const double proven = lower_bound + 1e-9 * std::abs(lower_bound);
   const int n = problem.size();
   std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
@@ -201,7 +204,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 30-50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
   long k = 0;
-  for (; k < budget; ++k) {
+  for (; k < budget && cost > proven; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
     // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
     // long edges (kicks.h)
@@ -221,6 +224,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
     for (int c : ends) lk.activate(c);
     const double gain = lk.optimize(tour);
     if (delta - gain > 1e-7) tour.undo_journal();
+    else cost += delta - gain;
     tour.clear_journal();
   }
   return k;
@@ -249,15 +253,21 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   // uniform fields. At 10 000 sites the halves were 0.04 % longer, so large fields keep one trial
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   if (n > kTwoTrialsMaxNodes) {
-    const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s));
+    const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
+                              options.lower_bound);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
   const Deadline whole(options.time_limit_s), first_half(options.time_limit_s / 2);
   ArrayTour second(tour.nodes());
-  long k = kick_until(problem, candidates, lk, tour, options.seed, budget / 2, first_half);
+  long k = kick_until(problem, candidates, lk, tour, options.seed, budget / 2, first_half, options.lower_bound);
+  if (problem.tour_cost(tour.nodes()) <= options.lower_bound + 1e-9 * std::abs(options.lower_bound)) {
+    if (kicks_done) *kicks_done = k;
+    return tour.nodes();  // optimal: the second trial cannot do better
+  }
   // the second trial's seed: the first plus splitmix64's increment, so the streams differ
-  k += kick_until(problem, candidates, lk, second, options.seed + 0x9E3779B97F4A7C15ULL, budget - budget / 2, whole);
+  k += kick_until(problem, candidates, lk, second, options.seed + 0x9E3779B97F4A7C15ULL, budget - budget / 2, whole,
+                  options.lower_bound);
   if (kicks_done) *kicks_done = k;
   return problem.tour_cost(second.nodes()) < problem.tour_cost(tour.nodes()) - 1e-7 ? second.nodes() : tour.nodes();
 }

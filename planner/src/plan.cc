@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "planner/input_error.h"
-#include "planner/subtour_bound.h"
 
 namespace romie::planner {
 
@@ -42,7 +41,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
     out.bound_method = "proven_by_solver";
   } else if (request.lower_bound) {
     const Deadline bound_clock(1e300);
-    const RouteBound bound = best_route_bound(problem, context, r.tour, request.lp_bound);
+    const RouteBound bound = best_route_bound(context, r.tour, request.lp_bound);
     out.lower_bound = std::min(bound.value, out.length);
     out.bound_method = bound.method;
     // bound <= optimum <= length: a bound that meets the length proves the answer optimal (never

@@ -12,6 +12,10 @@
 namespace romie::planner {
 namespace {
 
+// above this gap between LK's first local optimum and the ascent's bound the ascent has stalled
+// (measured: 0.5-2.8 % on uniform fields and the Ity sets, 3.9-30 % on clustered ones and corridors)
+constexpr double kStalledAscentGap = 0.04;
+
 // wraps a construction that needs only the problem
 template <class F>
 SolveFn construct(F f) {
@@ -45,7 +49,33 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   lk.time_limit_s = o.time_limit_s;
   lk.kicks = o.effort;
   long kicks = 0;
-  auto tour = iterated_lin_kernighan(p, cand, global_cheapest_arc(p, c), lk, &kicks);
+  // LK's first local optimum lands 0.5-3 % above the ascent's bound on uniform fields and on the
+  // Ity sets, 4-30 % on clustered fields and corridors, where the ascent stalls and so its
+  // alpha-nearest candidates miss edges a good tour needs. There the linear programme's support
+  // (subtour_bound.h) joins the candidates: a 500-site corridor, open, 10296.7 -> 10134.9 m
+  const std::vector<int> start = global_cheapest_arc(p, c);
+  ArrayTour local(start);
+  LinKernighan first(p, cand);
+  first.activate_all(local);
+  first.optimize(local);
+  const double tied = p.fixed_a() >= 0 ? p.big() : 0.0;
+  const double route = p.tour_cost(local.nodes()) + tied, bound = route_lower_bound(p, c.ascent());
+  if (p.size() <= kSubtourBoundMaxNodes && route - bound > kStalledAscentGap * route) {
+    std::vector<std::vector<int>> wider = cand;
+    auto join = [&](int u, int v) {
+      if (std::find(wider[u].begin(), wider[u].end(), v) == wider[u].end()) wider[u].push_back(v);
+    };
+    const SubtourBoundResult& lp = c.subtour(start);
+    for (const auto& [u, v] : lp.support) join(u, v), join(v, u);
+    lk.lower_bound = std::max(bound, lp.bound) - tied;  // in tour costs, the tied edge counted
+    // from the greedy tour, as measured (the wider lists lead LK to other local optima)
+    const auto tour = iterated_lin_kernighan(p, wider, start, lk, &kicks);
+    return {tour, p.tour_cost(tour) <= lk.lower_bound + 1e-9 * std::abs(lk.lower_bound), kicks};
+  }
+  lk.lower_bound = bound - tied;
+  // from the greedy tour as before (the local optimum's array would seed other kicks); the test
+  // above costs one LK pass, about 1 % of the run
+  auto tour = iterated_lin_kernighan(p, cand, start, lk, &kicks);
   const double gap = p.tour_cost(tour) - c.ascent().bound;
   return {tour, gap <= 1e-9 * std::max(1.0, std::abs(c.ascent().bound)), kicks};
 }

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "planner/construction.h"
 #include "planner/lin_kernighan.h"
 #include "planner/neighbours.h"
 #include "planner/solver.h"
@@ -57,6 +58,20 @@ const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
     }
   }
   return *alpha_;
+}
+
+const SubtourBoundResult& SolveContext::subtour(const std::vector<int>& tour) {
+  if (!subtour_) subtour_ = subtour_bound(problem_, candidate_graph(), tour.empty() ? global_cheapest_arc(problem_, *this) : tour);
+  return *subtour_;
+}
+
+RouteBound best_route_bound(SolveContext& context, const std::vector<int>& tour, bool use_lp) {
+  const Problem& problem = context.problem();
+  RouteBound b{route_lower_bound(problem, context.ascent()), "one_tree_ascent"};
+  if (!use_lp || problem.size() < 5 || problem.size() > kSubtourBoundMaxNodes) return b;
+  const SubtourBoundResult& lp = context.subtour(tour);
+  if (lp.bound > b.value) b = {lp.bound, "subtour_lp"};
+  return b;
 }
 
 }  // namespace romie::planner

@@ -11,7 +11,6 @@
 #include <lemon/glpk.h>
 #include <lemon/nagamochi_ibaraki.h>
 
-#include "planner/construction.h"
 
 namespace romie::planner {
 namespace {
@@ -68,6 +67,13 @@ class SubtourLp {
   // after new cuts the last basis stays dual feasible (dual simplex), after new edges primal
   // feasible (primal simplex)
   double value() const { return lp_.primal(); }
+
+  std::vector<std::pair<int, int>> support() const {
+    std::vector<std::pair<int, int>> out;
+    for (size_t e = 0; e < edges_.size(); ++e)
+      if (lp_.primal(cols_[e]) > kTol) out.push_back(edges_[e]);
+    return out;
+  }
 
   bool solve(bool after_cuts) {
     const auto status = after_cuts ? lp_.solveDual() : lp_.solvePrimal();
@@ -381,17 +387,8 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   r.cuts = lp.cuts();
   r.blossoms = lp.blossoms();
   r.columns = lp.columns();
+  r.support = lp.support();
   return r;
-}
-
-RouteBound best_route_bound(const Problem& problem, SolveContext& context, const std::vector<int>& tour,
-                            bool use_lp) {
-  RouteBound b{route_lower_bound(problem, context.ascent()), "one_tree_ascent"};
-  if (!use_lp || problem.size() < 5 || problem.size() > kSubtourBoundMaxNodes) return b;
-  const std::vector<int> start = tour.empty() ? global_cheapest_arc(problem, context) : tour;
-  const SubtourBoundResult lp = subtour_bound(problem, context.candidate_graph(), start);
-  if (lp.bound > b.value) b = {lp.bound, "subtour_lp"};
-  return b;
 }
 
 }  // namespace romie::planner

@@ -234,5 +234,25 @@ TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
   EXPECT_THROW(plan(testing::random_planar(5, 1), request("nope", Objective::Closed)), InputError);
 }
 
+// a thin corridor, where the 1-tree ascent stalls 3-15 % below the tour and its alpha-nearest
+// candidates miss edges between the corridor's two lanes. With the linear programme's support
+// among the candidates the default solver reaches the programme's bound on the closed tour, which
+// proves it optimal (before: 0.5-1.5 % above it for seeds 1-3); the open route is within 0.01 %
+TEST(DefaultSolver, ProvesCorridorRoutesOptimal) {
+  SiteSet sites;
+  sites.source = "corridor";
+  sites.kind = CoordinateKind::Planar;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> along(0.0, 3000.0), across(0.0, 30.0);
+  for (int i = 0; i < 300; ++i) sites.a.push_back(along(rng)), sites.b.push_back(across(rng)), sites.line.push_back(i + 2);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    PlanRequest closed = request("", Objective::Closed), open = request("", Objective::Open);
+    closed.options.seed = open.options.seed = seed;
+    const PlanResult c = plan(sites, closed), o = plan(sites, open);
+    EXPECT_TRUE(c.proven_optimal) << "seed " << seed << ": " << c.length << " against " << *c.lower_bound;
+    EXPECT_LE(o.length, *o.lower_bound * 1.0005) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace romie::planner

@@ -95,7 +95,7 @@ TEST(SubtourBound, ChargesForEveryGroupLinkOnAClusteredField) {
   EXPECT_LT(ascent, 0.9 * best_known) << "the field no longer shows the ascent's weakness";
   EXPECT_LE(lp.bound, best_known);
   EXPECT_GE(lp.bound, 0.99 * best_known);
-  const RouteBound best = best_route_bound(p, c, {});  // from a greedy start instead
+  const RouteBound best = best_route_bound(c, {});  // from a greedy start instead
   EXPECT_STREQ(best.method, "subtour_lp");
   EXPECT_NEAR(best.value, lp.bound, 1e-6 * lp.bound) << "the optimum of the programme, whatever the start";
 }
