@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/kicks.h"
 
@@ -191,12 +192,17 @@ namespace {
 
 constexpr int kTwoTrialsMaxNodes = 2000;
 
+// a tour cost at or below this meets `bound` (relative rounding allowed); -inf for no bound
+double meets_bound_below(double bound) {
+  return std::isfinite(bound) ? bound + 1e-9 * std::abs(bound) : -std::numeric_limits<double>::infinity();
+}
+
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
                 ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double lower_bound) {
   // the tour's cost, kept up to date kick by kick, against the bound that proves it optimal
   double cost = problem.tour_cost(tour.nodes());
-  const double proven = lower_bound + 1e-9 * std::abs(lower_bound);
+  const double proven = meets_bound_below(lower_bound);
   const int n = problem.size();
   std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
@@ -261,7 +267,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const Deadline whole(options.time_limit_s), first_half(options.time_limit_s / 2);
   ArrayTour second(tour.nodes());
   long k = kick_until(problem, candidates, lk, tour, options.seed, budget / 2, first_half, options.lower_bound);
-  if (problem.tour_cost(tour.nodes()) <= options.lower_bound + 1e-9 * std::abs(options.lower_bound)) {
+  if (problem.tour_cost(tour.nodes()) <= meets_bound_below(options.lower_bound)) {
     if (kicks_done) *kicks_done = k;
     return tour.nodes();  // optimal: the second trial cannot do better
   }
