@@ -11,14 +11,14 @@
 #include <lemon/glpk.h>
 #include <lemon/nagamochi_ibaraki.h>
 
-
 namespace romie::planner {
 namespace {
 
 constexpr double kTol = 1e-6;
 constexpr double kScale = 1e7;
 
-// the programme: x_e in [0, 1] per edge, x(delta(i)) = 2 per node, x(delta(S)) >= 2 per cut
+// the programme: x_e in [0, 1] per edge, x(delta(i)) = 2 per node, x(delta(S)) >= 2 per cut,
+// and the blossom rows below
 class SubtourLp {
  public:
   explicit SubtourLp(const Problem& problem)
@@ -64,10 +64,9 @@ class SubtourLp {
     for (int v : side) node_cuts_[v].push_back(k);  // stays sorted: k grows
   }
 
-  // after new cuts the last basis stays dual feasible (dual simplex), after new edges primal
-  // feasible (primal simplex)
   double value() const { return lp_.primal(); }
 
+  // the edges of positive value in the last solution
   std::vector<std::pair<int, int>> support() const {
     std::vector<std::pair<int, int>> out;
     for (size_t e = 0; e < edges_.size(); ++e)
@@ -75,6 +74,8 @@ class SubtourLp {
     return out;
   }
 
+  // after new cuts the last basis stays dual feasible (dual simplex), after new edges primal
+  // feasible (primal simplex)
   bool solve(bool after_cuts) {
     const auto status = after_cuts ? lp_.solveDual() : lp_.solvePrimal();
     return status == lemon::GlpkLp::SOLVED && lp_.primalType() == lemon::GlpkLp::OPTIMAL;
@@ -234,12 +235,19 @@ class SubtourLp {
           }
         }
       }
+      // the inequality holds for disjoint teeth only; inside, rounding could let two share a node
+      std::unordered_set<int> inside;
+      bool disjoint = true;
+      for (int e : teeth) {
+        const int end = in[edges_[e].first] ? edges_[e].first : edges_[e].second;
+        disjoint = disjoint && inside.insert(end).second;
+      }
       double lhs = 0;
       for (size_t e = 0; e < edges_.size(); ++e)
         if (in[edges_[e].first] && in[edges_[e].second]) lhs += x[e];
       for (int e : teeth) lhs += x[e];
       const double rhs = static_cast<double>(handle.size()) + (static_cast<double>(teeth.size()) - 1) / 2;
-      if (teeth.size() >= 3 && teeth.size() % 2 == 1 && lhs > rhs + kTol) {
+      if (disjoint && teeth.size() >= 3 && teeth.size() % 2 == 1 && lhs > rhs + kTol) {
         Blossom b{handle, {}};
         for (int e : teeth) b.teeth.push_back(edges_[e]);
         out.push_back(std::move(b));
@@ -259,7 +267,10 @@ class SubtourLp {
     // blossom rows are <=, so their duals are <= 0 and only raise reduced costs: the pruning
     // below stays valid without them
     std::vector<double> z(blossom_rows_.size());
-    for (size_t k = 0; k < z.size(); ++k) z[k] = std::min(0.0, lp_.dual(blossom_rows_[k])), bound += z[k] * blossom_rhs_[k];
+    for (size_t k = 0; k < z.size(); ++k) {
+      z[k] = std::min(0.0, lp_.dual(blossom_rows_[k]));
+      bound += z[k] * blossom_rhs_[k];
+    }
     // reduced cost c_ij - u_i - u_j - (y of the cuts the edge crosses) is at least
     // c_ij - reach_i - reach_j, which skips almost every pair without touching the cut lists
     for (int i = 0; i < n_; ++i) {
