@@ -63,6 +63,10 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
                                         long* kicks_done);
 
+// the tour cost at or below which a tour meets a proven lower bound `bound` (relative rounding
+// allowed), so is optimal; -infinity when there is no bound
+double meets_bound_below(double bound);
+
 // up to this many sites an open route's dummy is a candidate of every site (solve_context.cc)
 constexpr int kDummyEverywhereMaxSites = 3000;
 

@@ -1,16 +1,18 @@
-// The Held-Karp bound solved exactly: the subtour-elimination linear programme (Dantzig,
-// Fulkerson & Johnson 1954), whose optimum is the value Held & Karp's 1-tree ascent converges to.
+// The Held-Karp bound solved exactly, then strengthened: the subtour-elimination linear programme
+// (Dantzig, Fulkerson & Johnson 1954), whose optimum is the value Held & Karp's 1-tree ascent
+// converges to, plus blossom inequalities.
 // The ascent creeps where whole groups of sites need one penalty (clusters, corridors); the
 // programme gets there in a few dozen rounds of cuts.
 //
 // Cutting planes on a sparse edge set: LEMON's LP interface (GLPK in Debian's build) solves over
-// the candidate edges and the given tour; each round adds the subtours of a disconnected support
-// graph or, once it is connected, every cut of its Gomory-Hu tree below 2; then the complete
-// graph is priced and edges of negative reduced cost join. Blossom inequalities (Padberg & Hong's
-// heuristic) then cut off fractional 2-matchings the subtour constraints allow, which takes the
-// bound past Held & Karp's. The bound reported is the dual one,
-// sum of duals times right-hand sides plus every negative reduced cost over the complete graph,
-// so it is a proven lower bound whenever the loop stops (round cap included).
+// the candidate edges and the given tour. Each round adds the subtours of a disconnected support
+// graph, else the runs of the tour whose cut is below 2, else blossom inequalities (Padberg &
+// Hong's heuristic; they cut off fractional 2-matchings the subtour constraints allow, which takes
+// the bound past Held & Karp's), else the support's global minimum cut if it is below 2
+// (Nagamochi-Ibaraki). When none is violated the complete graph is priced and edges of negative
+// reduced cost join. The bound reported is the dual one, sum of duals times right-hand sides plus
+// every negative reduced cost over the complete graph, so it is a proven lower bound whenever the
+// loop stops (round cap and tailing off included).
 #pragma once
 
 #include <vector>
@@ -21,7 +23,7 @@
 namespace romie::planner {
 
 struct SubtourBoundOptions {
-  int max_rounds = 150;  // separation and pricing rounds; ity_1000 needs about 40
+  int max_rounds = 150;  // separation and pricing rounds; ity_1000 needs about 60
   bool blossoms = true;  // also 2-matching (blossom) inequalities, Padberg & Hong's heuristic
   // tailing off: stop adding cuts once the programme's value rose by less than tail_gain
   // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve

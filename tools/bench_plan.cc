@@ -9,8 +9,6 @@
 #include <sstream>
 
 #include "planner/input_error.h"
-#include "planner/held_karp_bound.h"
-#include "planner/subtour_bound.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 

@@ -179,6 +179,10 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   return false;
 }
 
+double meets_bound_below(double bound) {
+  return std::isfinite(bound) ? bound + 1e-9 * std::abs(bound) : -std::numeric_limits<double>::infinity();
+}
+
 long default_kicks(const Problem& problem) {
   // 13 per node is about 0.2 s at 200 sites and 2 s at 1000 here; growth slows past 2000 so that
   // 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which makes each
@@ -191,11 +195,6 @@ long default_kicks(const Problem& problem) {
 namespace {
 
 constexpr int kTwoTrialsMaxNodes = 2000;
-
-// a tour cost at or below this meets `bound` (relative rounding allowed); -inf for no bound
-double meets_bound_below(double bound) {
-  return std::isfinite(bound) ? bound + 1e-9 * std::abs(bound) : -std::numeric_limits<double>::infinity();
-}
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,

@@ -60,24 +60,24 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   first.optimize(local);
   const double tied = p.fixed_a() >= 0 ? p.big() : 0.0;
   const double route = p.tour_cost(local.nodes()) + tied, bound = route_lower_bound(p, c.ascent());
+  lk.lower_bound = bound - tied;  // in tour costs, the tied edge counted
+  const std::vector<std::vector<int>>* lists = &cand;
+  std::vector<std::vector<int>> wider;
   if (p.size() <= kSubtourBoundMaxNodes && route - bound > kStalledAscentGap * route) {
-    std::vector<std::vector<int>> wider = cand;
+    wider = cand;
     auto join = [&](int u, int v) {
       if (std::find(wider[u].begin(), wider[u].end(), v) == wider[u].end()) wider[u].push_back(v);
     };
     const SubtourBoundResult& lp = c.subtour(start);
     for (const auto& [u, v] : lp.support) join(u, v), join(v, u);
-    lk.lower_bound = std::max(bound, lp.bound) - tied;  // in tour costs, the tied edge counted
-    // from the greedy tour, as measured (the wider lists lead LK to other local optima)
-    const auto tour = iterated_lin_kernighan(p, wider, start, lk, &kicks);
-    return {tour, p.tour_cost(tour) <= lk.lower_bound + 1e-9 * std::abs(lk.lower_bound), kicks};
+    lk.lower_bound = std::max(bound, lp.bound) - tied;
+    lists = &wider;
   }
-  lk.lower_bound = bound - tied;
-  // from the greedy tour as before (the local optimum's array would seed other kicks); the test
-  // above costs one LK pass, about 1 % of the run
-  auto tour = iterated_lin_kernighan(p, cand, start, lk, &kicks);
-  const double gap = p.tour_cost(tour) - c.ascent().bound;
-  return {tour, gap <= 1e-9 * std::max(1.0, std::abs(c.ascent().bound)), kicks};
+  // from the greedy tour in both cases, as measured: the local optimum's array would seed other
+  // kicks, and the wider lists lead LK to other local optima. The test above costs one LK pass,
+  // about 1 % of the run
+  const auto tour = iterated_lin_kernighan(p, *lists, start, lk, &kicks);
+  return {tour, p.tour_cost(tour) <= meets_bound_below(lk.lower_bound), kicks};
 }
 
 std::vector<SolverInfo> make_registry() {

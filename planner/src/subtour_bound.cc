@@ -17,6 +17,26 @@ namespace {
 constexpr double kTol = 1e-6;
 constexpr double kScale = 1e7;
 
+// union-find over nodes, for the components the separations start from
+class DisjointSets {
+ public:
+  explicit DisjointSets(int n) : root_(n) { std::iota(root_.begin(), root_.end(), 0); }
+  int find(int u) {
+    while (root_[u] != u) u = root_[u] = root_[root_[u]];
+    return u;
+  }
+  void join(int u, int v) { root_[find(u)] = find(v); }
+  // the node sets, indexed by their roots (empty where a node is not a root)
+  std::vector<std::vector<int>> groups() {
+    std::vector<std::vector<int>> parts(root_.size());
+    for (int v = 0; v < static_cast<int>(root_.size()); ++v) parts[find(v)].push_back(v);
+    return parts;
+  }
+
+ private:
+  std::vector<int> root_;
+};
+
 // the programme: x_e in [0, 1] per edge, x(delta(i)) = 2 per node, x(delta(S)) >= 2 per cut,
 // and the blossom rows below
 class SubtourLp {
@@ -66,11 +86,19 @@ class SubtourLp {
 
   double value() const { return lp_.primal(); }
 
+  // the last solution's value of every edge, in the order of edges()
+  std::vector<double> values() const {
+    std::vector<double> x(edges_.size());
+    for (size_t e = 0; e < edges_.size(); ++e) x[e] = lp_.primal(cols_[e]);
+    return x;
+  }
+
   // the edges of positive value in the last solution
   std::vector<std::pair<int, int>> support() const {
+    const std::vector<double> x = values();
     std::vector<std::pair<int, int>> out;
     for (size_t e = 0; e < edges_.size(); ++e)
-      if (lp_.primal(cols_[e]) > kTol) out.push_back(edges_[e]);
+      if (x[e] > kTol) out.push_back(edges_[e]);
     return out;
   }
 
@@ -83,26 +111,19 @@ class SubtourLp {
 
   // subtours of a disconnected support graph; else the runs of `tour` whose cut is below 2 (the
   // LP's support mostly follows a good tour, so these find nearly every violated cut cheaply)
-  std::vector<std::vector<int>> violated_runs(const std::vector<int>& tour) const {
+  std::vector<std::vector<int>> violated_runs(const std::vector<int>& tour, const std::vector<double>& values) const {
     std::vector<std::vector<std::pair<int, double>>> support(n_);
     for (size_t e = 0; e < edges_.size(); ++e) {
-      const double v = lp_.primal(cols_[e]);
+      const double v = values[e];
       if (v <= kTol) continue;
       support[edges_[e].first].emplace_back(edges_[e].second, v);
       support[edges_[e].second].emplace_back(edges_[e].first, v);
     }
-    std::vector<int> root(n_);
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int u) {
-      while (root[u] != u) u = root[u] = root[root[u]];
-      return u;
-    };
+    DisjointSets sets(n_);
     for (int u = 0; u < n_; ++u)
-      for (const auto& [v, x] : support[u]) root[find(u)] = find(v);
-    std::vector<std::vector<int>> parts(n_);
-    for (int v = 0; v < n_; ++v) parts[find(v)].push_back(v);
+      for (const auto& [v, x] : support[u]) sets.join(u, v);
     std::vector<std::vector<int>> out;
-    for (auto& part : parts)
+    for (auto& part : sets.groups())
       if (!part.empty()) out.push_back(std::move(part));
     if (out.size() > 1) {
       if (out.size() == 2) out.pop_back();  // both sides name the same cut
@@ -136,7 +157,7 @@ class SubtourLp {
 
   // the global minimum cut of the support graph (Nagamochi-Ibaraki) if it is below 2: whether
   // any subtour constraint is violated at all
-  std::vector<std::vector<int>> violated_min_cut() const {
+  std::vector<std::vector<int>> violated_min_cut(const std::vector<double>& values) const {
     std::vector<std::vector<int>> out;
     // integral capacities (x scaled by 1e7): LEMON's Nagamochi-Ibaraki compares sums exactly
     // and does not terminate on some fractional inputs
@@ -144,10 +165,9 @@ class SubtourLp {
     std::vector<lemon::ListGraph::Node> node(n_);
     for (auto& v : node) v = g.addNode();
     lemon::ListGraph::EdgeMap<long long> capacity(g);
-    for (size_t e = 0; e < edges_.size(); ++e) {
-      const double x = lp_.primal(cols_[e]);
-      if (x > kTol) capacity[g.addEdge(node[edges_[e].first], node[edges_[e].second])] = std::llround(x * kScale);
-    }
+    for (size_t e = 0; e < edges_.size(); ++e)
+      if (values[e] > kTol)
+        capacity[g.addEdge(node[edges_[e].first], node[edges_[e].second])] = std::llround(values[e] * kScale);
     lemon::NagamochiIbaraki<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> cut(g, capacity);
     cut.run();
     if (cut.minCutValue() >= (2 - kTol) * kScale) return out;
@@ -194,26 +214,17 @@ class SubtourLp {
   // Padberg & Hong's heuristic: each component of the fractional edges is a handle, the edges at
   // 1 leaving it are the teeth; an odd number of them (made disjoint by taking a node two teeth
   // share into the handle) is a violated blossom
-  std::vector<Blossom> violated_blossoms() const {
-    std::vector<double> x(edges_.size());
-    for (size_t e = 0; e < edges_.size(); ++e) x[e] = lp_.primal(cols_[e]);
-    std::vector<int> root(n_);
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int u) {
-      while (root[u] != u) u = root[u] = root[root[u]];
-      return u;
-    };
+  std::vector<Blossom> violated_blossoms(const std::vector<double>& x) const {
+    DisjointSets sets(n_);
     std::vector<std::vector<int>> ones(n_);  // edges at 1, by end
     for (size_t e = 0; e < edges_.size(); ++e) {
       const auto [u, v] = edges_[e];
-      if (x[e] > kTol && x[e] < 1 - kTol) root[find(u)] = find(v);
+      if (x[e] > kTol && x[e] < 1 - kTol) sets.join(u, v);
       else if (x[e] >= 1 - kTol) ones[u].push_back(static_cast<int>(e)), ones[v].push_back(static_cast<int>(e));
     }
-    std::vector<std::vector<int>> parts(n_);
-    for (int v = 0; v < n_; ++v) parts[find(v)].push_back(v);
     std::vector<Blossom> out;
     std::vector<char> in(n_, 0);
-    for (auto& handle : parts) {
+    for (auto& handle : sets.groups()) {
       if (handle.size() < 3) continue;
       for (int v : handle) in[v] = 1;
       std::vector<int> teeth;
@@ -368,10 +379,11 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
         value.back() - value[value.size() - 1 - tail] < options.tail_gain * std::abs(value.back()))
       r.tailed_off = true;
     // the cheap separations first; the exact one (a global minimum cut) only when they find nothing
-    auto cuts = r.tailed_off ? std::vector<std::vector<int>>{} : lp.violated_runs(tour);
+    const std::vector<double> x = lp.values();
+    auto cuts = r.tailed_off ? std::vector<std::vector<int>>{} : lp.violated_runs(tour, x);
     const auto blossoms =
-        cuts.empty() && options.blossoms && !r.tailed_off ? lp.violated_blossoms() : std::vector<SubtourLp::Blossom>{};
-    if (cuts.empty() && blossoms.empty() && !r.tailed_off) cuts = lp.violated_min_cut();
+        cuts.empty() && options.blossoms && !r.tailed_off ? lp.violated_blossoms(x) : std::vector<SubtourLp::Blossom>{};
+    if (cuts.empty() && blossoms.empty() && !r.tailed_off) cuts = lp.violated_min_cut(x);
     if (!cuts.empty() || !blossoms.empty()) {
       for (const auto& side : cuts) lp.add_cut(side);
       for (const auto& b : blossoms) lp.add_blossom(b);

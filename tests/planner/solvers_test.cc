@@ -239,12 +239,7 @@ TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
 // among the candidates the default solver reaches the programme's bound on the closed tour, which
 // proves it optimal (before: 0.5-1.5 % above it for seeds 1-3); the open route is within 0.01 %
 TEST(DefaultSolver, ProvesCorridorRoutesOptimal) {
-  SiteSet sites;
-  sites.source = "corridor";
-  sites.kind = CoordinateKind::Planar;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> along(0.0, 3000.0), across(0.0, 30.0);
-  for (int i = 0; i < 300; ++i) sites.a.push_back(along(rng)), sites.b.push_back(across(rng)), sites.line.push_back(i + 2);
+  const SiteSet sites = testing::corridor(300, 3000.0, 30.0, 11);
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     PlanRequest closed = request("", Objective::Closed), open = request("", Objective::Open);
     closed.options.seed = open.options.seed = seed;

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "planner/plan.h"
 #include "planner/sites.h"
@@ -102,12 +101,7 @@ TEST(SubtourBound, ChargesForEveryGroupLinkOnAClusteredField) {
 
 // a thin corridor: every cross-section is crossed twice, which no 1-tree sees
 TEST(SubtourBound, ProvesACorridorTourNearlyOptimal) {
-  SiteSet sites;
-  sites.source = "corridor";
-  sites.kind = CoordinateKind::Planar;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> along(0.0, 2000.0), across(0.0, 20.0);
-  for (int i = 0; i < 200; ++i) sites.a.push_back(along(rng)), sites.b.push_back(across(rng)), sites.line.push_back(i + 2);
+  const SiteSet sites = testing::corridor(200, 2000.0, 20.0, 7);
   const Problem p(sites, ProblemSpec{});
   SolveContext c(p);
   const std::vector<int> tour = default_tour(sites, p);

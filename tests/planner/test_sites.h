@@ -32,6 +32,21 @@ inline SiteSet random_geographic(int n, unsigned seed, double radius_deg = 0.02)
   return s;
 }
 
+// n planar sites uniform in a strip `length` x `width` metres (a corridor), from a seed
+inline SiteSet corridor(int n, double length, double width, unsigned seed) {
+  SiteSet s;
+  s.source = "corridor";
+  s.kind = CoordinateKind::Planar;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> along(0.0, length), across(0.0, width);
+  for (int i = 0; i < n; ++i) {
+    s.a.push_back(along(rng));
+    s.b.push_back(across(rng));
+    s.line.push_back(i + 2);
+  }
+  return s;
+}
+
 // n sites evenly on a circle: the optimal closed tour is the polygon
 inline SiteSet circle(int n, double radius = 500.0) {
   SiteSet s;
