@@ -1,7 +1,9 @@
 // Q_LEARNING and DOUBLE_Q_LEARNING as the study describes them (its Algorithms 1 and 2): state =
 // the current site, action = the next site with visited sites masked, reward = minus the distance,
 // epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
-// step down to 0.01; Q tables start at zero. The answer is the greedy walk on the learned table(s).
+// step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
+// its final greedy walk included. The greedy choice is looked up among each row's leading
+// actions (row_leaders.h), which gives the whole-row scan's answer at a fraction of its cost.
 #pragma once
 
 #include "planner/solver.h"

@@ -5,6 +5,7 @@ add_executable(romie_tests
   planner/kicks_test.cc
   planner/lin_kernighan_test.cc
   planner/problem_test.cc
+  planner/row_leaders_test.cc
   planner/sites_test.cc
   planner/solvers_test.cc
   planner/subtour_bound_test.cc

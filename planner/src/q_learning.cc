@@ -5,6 +5,7 @@
 #include <random>
 
 #include "planner/input_error.h"
+#include "planner/row_leaders.h"
 
 namespace romie::planner {
 namespace {
@@ -30,7 +31,7 @@ class Learner {
  public:
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)),
-        argmax_(tables, std::vector<int>(n_, 0)), left_(n_), blocked_(n_, 0.0f) {
+        leaders_(tables, RowLeaders(n_)), sum_leaders_(tables > 1 ? n_ : 0), left_(n_), blocked_(n_, 0.0f) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
@@ -42,8 +43,25 @@ class Learner {
     return v;
   }
   // best admissible action from s under table t (the sum of both tables when t < 0); ties go to
-  // the lowest index. Scans the whole row against a 0/-inf mask so the compiler can vectorise it.
-  int best_action(int t, int s) const {
+  // the lowest index. Looked up among the row's leaders; the whole row is scanned only when
+  // every leader has been visited
+  int best_action(int t, int s) {
+    const bool sum = t < 0 && q_.size() > 1;
+    RowLeaders& lead = sum ? sum_leaders_ : leaders_[t < 0 ? 0 : t];
+    const auto open = [this](int a) { return blocked_[a] == 0.0f; };
+    int a = lead.first(s, open);
+    if (a >= 0 || lead.complete(s)) return a;
+    if (2 * lead.count(s) < lead.capacity()) {  // thinned out by drops: refill, then look again
+      if (sum) lead.rebuild(s, [this, s](int c) { return sum_key(s, c); });
+      else lead.rebuild(s, [this, t, s](int c) { return q_[t < 0 ? 0 : t][idx(s, c)]; });
+      a = lead.first(s, open);
+      if (a >= 0) return a;
+    }
+    return scan_best_action(t, s);
+  }
+  float sum_key(int s, int c) const { return q_[0][idx(s, c)] + q_[1][idx(s, c)]; }
+  // the same answer from a masked scan of the whole row, vectorised against a 0/-inf mask
+  int scan_best_action(int t, int s) const {
     const float* mask = blocked_.data();
     const float* ra = &q_[t >= 0 ? t : 0][idx(s, 0)];
     const float* rb = t < 0 && q_.size() > 1 ? &q_[1][idx(s, 0)] : nullptr;
@@ -97,15 +115,14 @@ class Learner {
     blocked_[v] = -std::numeric_limits<float>::infinity();
     if (end_ >= 0) blocked_[end_] = left_.items.size() == 1 && left_.has(end_) ? 0.0f : -std::numeric_limits<float>::infinity();
   }
-  // argmax over the whole row of table t at state s (ties to the lowest index), kept up to date
-  // by set(): a rescan only when the argmax entry itself drops
-  int row_argmax(int t, int s) const { return argmax_[t][s]; }
+  // argmax over the whole row of table t at state s, ties to the lowest index
+  int row_argmax(int t, int s) {
+    return leaders_[t].top(s, [this, t, s](int c) { return q_[t][idx(s, c)]; });
+  }
   void set(int t, int s, int a, float v) {
-    float* row = &q_[t][idx(s, 0)];
-    row[a] = v;
-    int& best = argmax_[t][s];
-    if (v > row[best] || (v == row[best] && a < best)) best = a;
-    else if (a == best) best = static_cast<int>(std::max_element(row, row + n_) - row);
+    q_[t][idx(s, a)] = v;
+    leaders_[t].changed(s, a, v);
+    if (q_.size() > 1) sum_leaders_.changed(s, a, sum_key(s, a));
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -151,7 +168,8 @@ class Learner {
       double next = 0;
       if (!left_.items.empty()) {
         const int a_star = row_argmax(t, a);
-        next = value(twin ? 1 - t : 0, a, a_star);
+        // Q-learning: the row's maximum is the first leader's key, already at hand
+        next = twin ? value(1 - t, a, a_star) : leaders_[0].leading_key(a);
       }
       const float qa = q_[t][idx(s, a)];
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)));
@@ -180,7 +198,8 @@ class Learner {
   int n_;
   int end_ = -1;
   std::vector<std::vector<float>> q_;
-  std::vector<std::vector<int>> argmax_;  // per table and state: the row's argmax
+  std::vector<RowLeaders> leaders_;  // per table: every row's leading actions
+  RowLeaders sum_leaders_;           // double Q-learning: the leaders of the two tables' sum
   Remaining left_;
   mutable std::vector<int> scratch_;
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise

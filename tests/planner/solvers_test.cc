@@ -1,12 +1,14 @@
 // Behaviour of every registered solver, checked against Held-Karp (EXACT) on small instances.
 #include <algorithm>
 #include <numeric>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "planner/exact.h"
 #include "planner/input_error.h"
 #include "planner/plan.h"
+#include "planner/problem.h"
 #include "planner/sites.h"
 #include "test_sites.h"
 
@@ -223,6 +225,81 @@ TEST(QLearning, ReproducesTheStudyOnIty20) {
     const PlanResult res = plan(sites, r);
     EXPECT_EQ(res.units, "deg1e5");
     EXPECT_NEAR(res.length, 11096.2, 0.03 * 11096.2) << name;
+  }
+}
+
+// The study's algorithm written plainly: the greedy choice is a scan of the whole row. The
+// solver looks its choice up among each row's leaders (row_leaders.h) instead; both must drive
+// the same routes, step for step (the same random draws in the same order)
+std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, std::uint64_t seed) {
+  const int n = p.sites();
+  std::vector<std::vector<float>> q(twin ? 2 : 1, std::vector<float>(size_t(n) * n, 0.0f));
+  auto key = [&](int s, int a) { return twin ? q[0][s * n + a] + q[1][s * n + a] : q[0][s * n + a]; };
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double epsilon = 0.99, best_length = 1e300;
+  std::vector<int> best, items, slot(n);
+  auto greedy = [&](int s) {
+    int a = -1;
+    for (int c = 0; c < n; ++c)
+      if (slot[c] >= 0 && (a < 0 || key(s, c) > key(s, a))) a = c;
+    return a;
+  };
+  auto take = [&](int v) {  // the solver's swap-remove list, so random picks index alike
+    const int k = slot[v], last = items.back();
+    items[k] = last, slot[last] = k;
+    items.pop_back();
+    slot[v] = -1;
+  };
+  auto begin = [&]() {
+    items.resize(n);
+    std::iota(items.begin(), items.end(), 0);
+    std::iota(slot.begin(), slot.end(), 0);
+    take(p.start());
+  };
+  for (long e = 0; e < episodes; ++e) {
+    begin();
+    std::vector<int> route{p.start()};
+    double total = 0;
+    int s = p.start();
+    while (!items.empty()) {
+      const int a = unit(rng) < epsilon ? items[rng() % items.size()] : greedy(s);
+      const double r = -p.distance(s, a);
+      take(a);
+      route.push_back(a);
+      total += r;
+      const int t = twin ? static_cast<int>(rng() & 1) : 0;
+      double next = 0;
+      if (!items.empty()) {
+        const float* row = &q[t][size_t(a) * n];
+        next = q[twin ? 1 - t : 0][size_t(a) * n + (std::max_element(row, row + n) - row)];
+      }
+      float& qa = q[t][size_t(s) * n + a];
+      qa = static_cast<float>(qa + 0.01 * (r + 0.95 * next - qa));
+      if (epsilon > 0.01) epsilon *= 0.995;
+      s = a;
+    }
+    if (-total < best_length) best_length = -total, best = route;
+  }
+  begin();
+  std::vector<int> route{p.start()};
+  for (int s = p.start(); !items.empty();) {
+    s = greedy(s);
+    take(s);
+    route.push_back(s);
+  }
+  return p.route_cost(route) <= p.route_cost(best) ? route : best;
+}
+
+TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
+  const SiteSet sites = testing::random_planar(150, 5);
+  for (bool twin : {false, true}) {
+    PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", Objective::Open);
+    r.options.effort = 1500;
+    r.options.seed = 3;
+    r.lower_bound = false;
+    const Problem problem(sites, r.spec);
+    EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3)) << r.solver;
   }
 }
 

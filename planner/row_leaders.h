@@ -1,0 +1,98 @@
+// The leading entries of every row of an n x n table: per row, up to K columns that are exactly
+// the first ones of the row in the order (key high to low, ties to the lower column). Every
+// column not listed comes after every listed one, so the first listed column a predicate accepts
+// is the row's first accepted column; only when none is accepted must the caller scan the row.
+// Q-learning's greedy choice finds its action among the first 64 of its row in about 96 % of
+// steps (ity_500, second half of training), and a row's entry changes by a small step at a time.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace romie::planner {
+
+class RowLeaders {
+ public:
+  static constexpr int kLeaders = 64;
+
+  RowLeaders(int n, int capacity = kLeaders)
+      : n_(n), k_(std::min(n, capacity)), count_(n, 0), col_(size_t(n) * k_), key_(size_t(n) * k_) {}
+
+  int capacity() const { return k_; }
+  int count(int s) const { return count_[s]; }
+  int column(int s, int r) const { return col_[idx(s, r)]; }
+
+  // refills row s from key(column) over all its columns
+  template <class Key>
+  void rebuild(int s, Key key) {
+    scratch_.resize(n_);
+    for (int c = 0; c < n_; ++c) scratch_[c] = {key(c), c};
+    auto before = [](const Entry& x, const Entry& y) { return x.key > y.key || (x.key == y.key && x.col < y.col); };
+    std::nth_element(scratch_.begin(), scratch_.begin() + (k_ - 1), scratch_.end(), before);
+    std::sort(scratch_.begin(), scratch_.begin() + k_, before);
+    for (int r = 0; r < k_; ++r) col_[idx(s, r)] = scratch_[r].col, key_[idx(s, r)] = scratch_[r].key;
+    count_[s] = k_;
+  }
+
+  // the row's first column: its maximum, ties to the lower column
+  template <class Key>
+  int top(int s, Key key) {
+    if (count_[s] == 0) rebuild(s, key);
+    return col_[idx(s, 0)];
+  }
+
+  // the key of the row's first column (after top())
+  float leading_key(int s) const { return key_[idx(s, 0)]; }
+
+  // the first listed column of row s that `accept` takes; -1 when the list has none, in which
+  // case the answer, if any, lies beyond the list unless the list holds the whole row
+  template <class Accept>
+  int first(int s, Accept accept) const {
+    const int* c = &col_[idx(s, 0)];
+    for (int r = 0, m = count_[s]; r < m; ++r)
+      if (accept(c[r])) return c[r];
+    return -1;
+  }
+  bool complete(int s) const { return count_[s] == n_; }
+
+  // column a of row s now has key k (every other key unchanged)
+  void changed(int s, int a, float k) {
+    int* c = &col_[idx(s, 0)];
+    float* v = &key_[idx(s, 0)];
+    const int m = count_[s];
+    int p = 0;
+    while (p < m && c[p] != a) ++p;
+    if (p == m) {  // unlisted: it joins only if it now comes before the last listed column
+      if (m == 0 || !before(k, a, v[m - 1], c[m - 1])) return;
+      int q = m == k_ ? m - 1 : m;  // a full list loses its last, which stays behind the list
+      for (; q > 0 && before(k, a, v[q - 1], c[q - 1]); --q) c[q] = c[q - 1], v[q] = v[q - 1];
+      c[q] = a, v[q] = k;
+      count_[s] = m == k_ ? m : m + 1;
+      return;
+    }
+    const float old = v[p];
+    int q = p;
+    for (; q > 0 && before(k, a, v[q - 1], c[q - 1]); --q) c[q] = c[q - 1], v[q] = v[q - 1];
+    if (q == p)
+      for (; q + 1 < m && before(v[q + 1], c[q + 1], k, a); ++q) c[q] = c[q + 1], v[q] = v[q + 1];
+    c[q] = a, v[q] = k;
+    // fallen to the last place, a may now come after columns beyond the list: it leaves
+    if (q == m - 1 && k < old && m < n_) count_[s] = m - 1;
+  }
+
+ private:
+  struct Entry {
+    float key;
+    int col;
+  };
+  static bool before(float ka, int a, float kb, int b) { return ka > kb || (ka == kb && a < b); }
+  size_t idx(int s, int r) const { return static_cast<size_t>(s) * k_ + r; }
+  int n_, k_;
+  std::vector<int> count_;
+  std::vector<int> col_;
+  std::vector<float> key_;
+  std::vector<Entry> scratch_;
+};
+
+}  // namespace romie::planner

@@ -1,0 +1,99 @@
+#include "planner/row_leaders.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace romie::planner {
+namespace {
+
+// the row's columns in the leaders' order: key high to low, ties to the lower column
+std::vector<int> ranked(const std::vector<float>& row) {
+  std::vector<int> cols(row.size());
+  std::iota(cols.begin(), cols.end(), 0);
+  std::stable_sort(cols.begin(), cols.end(), [&](int a, int b) { return row[a] > row[b]; });
+  return cols;
+}
+
+// after every change the list must be exactly the first count() columns of the ranked row
+void expect_prefix(const RowLeaders& lead, int s, const std::vector<float>& row) {
+  const std::vector<int> order = ranked(row);
+  ASSERT_LE(lead.count(s), lead.capacity());
+  for (int r = 0; r < lead.count(s); ++r) ASSERT_EQ(lead.column(s, r), order[r]) << "rank " << r;
+}
+
+// a Q-learning-like history: keys start equal and mostly fall by small steps, sometimes rise,
+// and are rounded so that ties keep occurring
+void run_history(int n, int capacity, unsigned seed) {
+  RowLeaders lead(n, capacity);
+  std::vector<std::vector<float>> table(2, std::vector<float>(n, 0.0f));
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> row_of(0, 1), col_of(0, n - 1);
+  std::uniform_real_distribution<float> step(-3.0f, 0.6f);
+  for (int s = 0; s < 2; ++s) lead.rebuild(s, [&](int c) { return table[s][c]; });
+  for (int k = 0; k < 4000; ++k) {
+    const int s = row_of(rng), a = col_of(rng);
+    table[s][a] = std::round(table[s][a] + step(rng));
+    lead.changed(s, a, table[s][a]);
+    expect_prefix(lead, s, table[s]);
+    if (lead.count(s) == 0) lead.rebuild(s, [&](int c) { return table[s][c]; });
+    const int top = lead.top(s, [&](int c) { return table[s][c]; });
+    ASSERT_EQ(top, ranked(table[s])[0]);
+  }
+}
+
+TEST(RowLeaders, StayTheExactLeadersOfTheirRowUnderSmallChanges) {
+  run_history(200, 16, 1);
+  run_history(200, 64, 2);
+  run_history(40, 64, 3);  // the list holds the whole row
+  run_history(17, 16, 4);
+}
+
+TEST(RowLeaders, FirstAcceptedLeaderIsTheFirstAcceptedColumnOfTheRow) {
+  const int n = 300;
+  RowLeaders lead(n, 32);
+  std::vector<float> row(n);
+  std::mt19937 rng(7);
+  for (float& x : row) x = static_cast<float>(std::uniform_int_distribution<int>(-50, 0)(rng));
+  lead.rebuild(0, [&](int c) { return row[c]; });
+  const std::vector<int> order = ranked(row);
+  std::vector<char> open(n, 1);
+  // close the ranked columns one by one: the leaders answer while an open one is listed, then
+  // report that the answer lies beyond them
+  for (int r = 0; r < n; ++r) {
+    const int got = lead.first(0, [&](int c) { return open[c] != 0; });
+    if (r < lead.count(0)) {
+      EXPECT_EQ(got, order[r]);
+    } else {
+      EXPECT_EQ(got, -1);
+      EXPECT_FALSE(lead.complete(0));
+    }
+    open[order[r]] = 0;
+  }
+}
+
+TEST(RowLeaders, AFallenLastLeaderLeavesRatherThanStandBeforeUnlistedColumns) {
+  // row 0: keys 5 4 3 2 1 0, two leaders (columns 0 and 1); column 1 falls to 2.5, behind
+  // column 2 (key 3) that is not listed: it must leave the list
+  std::vector<float> row{5, 4, 3, 2, 1, 0};
+  RowLeaders lead(6, 2);
+  lead.rebuild(0, [&](int c) { return row[c]; });
+  ASSERT_EQ(lead.count(0), 2);
+  row[1] = 2.5f;
+  lead.changed(0, 1, row[1]);
+  EXPECT_EQ(lead.count(0), 1);
+  EXPECT_EQ(lead.column(0, 0), 0);
+  // column 4 rises to 6, ahead of everything: it joins in front
+  row[4] = 6.0f;
+  lead.changed(0, 4, row[4]);
+  EXPECT_EQ(lead.count(0), 2);
+  EXPECT_EQ(lead.column(0, 0), 4);
+  EXPECT_EQ(lead.column(0, 1), 0);
+}
+
+}  // namespace
+}  // namespace romie::planner
