@@ -42,9 +42,6 @@ class RowLeaders {
     return col_[idx(s, 0)];
   }
 
-  // the key of the row's first column (after top())
-  float leading_key(int s) const { return key_[idx(s, 0)]; }
-
   // the first listed column of row s that `accept` takes; -1 when the list has none, in which
   // case the answer, if any, lies beyond the list unless the list holds the whole row
   template <class Accept>

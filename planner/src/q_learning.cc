@@ -42,6 +42,10 @@ class Learner {
     for (const auto& q : q_) v += q[idx(s, a)];
     return v;
   }
+  // row s of table t as the leaders read it
+  auto table_key(int t, int s) const {
+    return [this, t, s](int c) { return q_[t][idx(s, c)]; };
+  }
   // best admissible action from s under table t (the sum of both tables when t < 0); ties go to
   // the lowest index. Looked up among the row's leaders; the whole row is scanned only when
   // every leader has been visited
@@ -53,7 +57,7 @@ class Learner {
     if (a >= 0 || lead.complete(s)) return a;
     if (2 * lead.count(s) < lead.capacity()) {  // thinned out by drops: refill, then look again
       if (sum) lead.rebuild(s, [this, s](int c) { return sum_key(s, c); });
-      else lead.rebuild(s, [this, t, s](int c) { return q_[t < 0 ? 0 : t][idx(s, c)]; });
+      else lead.rebuild(s, table_key(t < 0 ? 0 : t, s));
       a = lead.first(s, open);
       if (a >= 0) return a;
     }
@@ -117,7 +121,7 @@ class Learner {
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
   int row_argmax(int t, int s) {
-    return leaders_[t].top(s, [this, t, s](int c) { return q_[t][idx(s, c)]; });
+    return leaders_[t].top(s, table_key(t, s));
   }
   void set(int t, int s, int a, float v) {
     q_[t][idx(s, a)] = v;
@@ -168,8 +172,7 @@ class Learner {
       double next = 0;
       if (!left_.items.empty()) {
         const int a_star = row_argmax(t, a);
-        // Q-learning: the row's maximum is the first leader's key, already at hand
-        next = twin ? value(1 - t, a, a_star) : leaders_[0].leading_key(a);
+        next = value(twin ? 1 - t : 0, a, a_star);
       }
       const float qa = q_[t][idx(s, a)];
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)));
