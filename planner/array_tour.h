@@ -35,17 +35,6 @@ class ArrayTour {
   // reverse the cyclic run of nodes from `first` forward to `last`, exactly that run
   void reverse_run(int first, int last) { reverse(pos_[first], pos_[last]); }
 
-  // swap two adjacent runs: the run first..mid (forward) and the run after it up to last
-  void swap_runs(int first, int mid, int last) {
-    const int after = next(mid);
-    reverse(pos_[first], pos_[last]);  // rev(Y) rev(X)
-    const int n = size();
-    const int len_y = (pos_[after] - pos_[last] + n) % n + 1;  // after now ends rev(Y)
-    const int start = pos_[last];
-    reverse(start, (start + len_y - 1) % n);
-    reverse((start + len_y) % n, pos_[first]);
-  }
-
   // exchange the positions of two nodes
   void swap_nodes(int u, int v) {
     if (journaling_) journal_.push_back({Op::Swap, u, v});

@@ -1,8 +1,8 @@
 // Lin-Kernighan local search (Lin & Kernighan 1973) in the variable-depth 2-opt-move form of
 // Johnson & McGeoch (1997): candidate lists (alpha-nearness), don't-look bits with a queue, the
 // chain kept up to its best closing point, breadth 3/2/1 at the first levels; plus LK's alternate
-// 3-opt step (which covers segment insertion, Or-opt's move); and the iterated form driven by
-// double-bridge kicks.
+// 3-opt first step (which covers segment insertion, Or-opt's move), whose chain goes on like any
+// other; and the iterated form driven by double-bridge kicks.
 #pragma once
 
 #include <cstdint>

@@ -127,13 +127,22 @@ bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
   return false;
 }
 
-// the sequential 3-opt moves a chain of 2-opt moves cannot reach: x2 = (t3, t4) is broken on the
-// side that would close a subtour, and x3 = (t5, t6) with t5 between t2 and t3 repairs it
-// (Lin & Kernighan's alternate step). t6 after t5 swaps the two segments; t6 before t5
-// reverses both
+// Lin & Kernighan's alternate step: the sequential 3-opt moves a chain of 2-opt moves cannot
+// reach. x2 = (t3, t4) is broken on the side that would close a subtour, and x3 = (t5, t6) with
+// t5 between t2 and t3 repairs it; t6 after t5 swaps the two segments, t6 before t5 reverses
+// both. A move that closes with a gain is taken at once. Otherwise each move whose gain so far
+// is positive goes on as an LK chain from t6 (level 3), in candidate order, as in LK's paper:
+// the closed-only form left 5 wide clusters of 1200 sites 0.6 % longer for every seed, since
+// moving where a route enters a cluster needs a chain that starts with this step
 bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   const int n = tour.size();
   if (n < 8) return false;
+  // removes (a,b) and (c,d), b after a and d after c in one direction, and adds (a,c) and (b,d):
+  // a 2-opt move that reverses the shorter side
+  auto two_opt = [&](int a, int b, int c, int d) {
+    if (tour.next(a) == b) tour.two_opt_move(a, c);
+    else tour.two_opt_move(b, d);
+  };
   for (int side = 0; side < 2; ++side) {
     const bool fw = side == 0;
     auto succ = [&](int c) { return fw ? tour.next(c) : tour.prev(c); };
@@ -160,18 +169,37 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
         for (int v = 0; v < 2; ++v) {
           const int t6 = v == 0 ? succ(t5) : pred(t5);
           if ((v == 0 && t5 == t3) || (v == 1 && t5 == t2) || problem_.is_fixed(t5, t6)) continue;
-          const double g = g3 + problem_.cost(t5, t6) - problem_.cost(t6, t1);
-          if (g <= kEps) continue;
-          if (v == 0) {  // t1 [t2..t5][t6..t3] t4 -> t1 [t6..t3][t2..t5] t4
-            if (fw) tour.swap_runs(t2, t5, t3);
-            else tour.swap_runs(t3, t6, t2);
-          } else {       // t1 [t2..t6][t5..t3] t4 -> t1 [t6..t2][t3..t5] t4
-            if (fw) tour.reverse_run(t2, t6), tour.reverse_run(t5, t3);
-            else tour.reverse_run(t6, t2), tour.reverse_run(t3, t5);
+          const double open = g3 + problem_.cost(t5, t6);
+          const double closed = open - problem_.cost(t6, t1);
+          if (closed <= kEps) {
+            // a chain from t6 needs a candidate edge cheaper than the gain so far
+            bool can_go_on = false;
+            for (double c : candidate_cost_[t6]) can_go_on |= c < open - kEps;
+            if (!can_go_on) continue;
           }
-          *gain = g;
+          const size_t mark = tour.mark();
+          if (v == 0) {  // t1 [t2..t5][t6..t3] t4 -> t1 [t5..t2][t6..t3] t4 -> t1 [t3..t6][t2..t5] t4
+            two_opt(t1, t2, t5, t6), two_opt(t1, t5, t3, t4), two_opt(t1, t3, t6, t2);  // -> t1 [t6..t3][t2..t5] t4
+          } else {       // t1 [t2..t6][t5..t3] t4 -> t1 [t6..t2][t5..t3] t4 -> t1 [t6..t2][t3..t5] t4
+            two_opt(t1, t2, t6, t5), two_opt(t2, t5, t3, t4);
+          }
           touched_.insert(touched_.end(), {t2, t3, t4, t5, t6});
-          return true;
+          if (closed > kEps) {
+            *gain = closed;
+            return true;
+          }
+          added_.clear();
+          added_.emplace_back(t2, t3);
+          added_.emplace_back(t4, t5);
+          best_gain_ = kEps;
+          best_mark_ = 0;
+          step(tour, 3, t1, t6, open);
+          if (best_gain_ > kEps && best_mark_ > 0) {
+            tour.undo_to(best_mark_);  // the chain up to its best closing point
+            *gain = best_gain_;
+            return true;
+          }
+          tour.undo_to(mark);
         }
       }
     }
@@ -184,11 +212,12 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // 13 per node is about 0.2 s at 200 sites and 2 s at 1000 here; growth slows past 2000 so that
-  // 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which makes each
-  // kick about 1.7x dearer and each one more useful: they get two thirds
+  // 8 per node is about 0.2 s at 200 sites and 1.7 s at 1000 here (the alternate step's chains
+  // make each kick about 1.7x dearer than 13 per node were before them); growth slows past 2000
+  // so that 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which
+  // makes each kick dearer again and each one more useful: they get two thirds
   const long n = problem.size();
-  const long kicks = std::max<long>(2500, std::min<long>(13 * n, 10000 + 8 * n));
+  const long kicks = std::max<long>(1500, std::min<long>(8 * n, 6000 + 5 * n));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 

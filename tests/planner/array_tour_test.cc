@@ -22,16 +22,12 @@ TEST(ArrayTour, TwoOptMoveReplacesTwoEdges) {
   }
 }
 
-TEST(ArrayTour, SwapRunsAndReverseRunWorkAcrossTheArrayEnd) {
+TEST(ArrayTour, ReverseRunWorksAcrossTheArrayEnd) {
   ArrayTour t({0, 1, 2, 3, 4, 5, 6, 7});
-  t.swap_runs(6, 7, 2);  // runs 6 7 | 0 1 2 (wrapping) -> 0 1 2 6 7
+  t.reverse_run(6, 1);  // 6 7 0 1 (wrapping) -> 1 0 7 6
   std::vector<int> order;
   for (int c = 5, k = 0; k < 8; ++k, c = t.next(c)) order.push_back(c);
-  EXPECT_EQ(order, (std::vector<int>{5, 0, 1, 2, 6, 7, 3, 4}));
-  t.reverse_run(6, 3);  // 6 7 3 -> 3 7 6
-  order.clear();
-  for (int c = 5, k = 0; k < 8; ++k, c = t.next(c)) order.push_back(c);
-  EXPECT_EQ(order, (std::vector<int>{5, 0, 1, 2, 3, 7, 6, 4}));
+  EXPECT_EQ(order, (std::vector<int>{5, 1, 0, 7, 6, 2, 3, 4}));
 }
 
 // every cyclic run, wrapping or not, odd or even length, against a plain copy-and-reverse
@@ -65,7 +61,7 @@ TEST(ArrayTour, JournalUndoesEverything) {
   t.clear_journal();
   t.two_opt_move(1, 6);
   const size_t mark = t.mark();
-  t.swap_runs(7, 9, 3);  // across the array end
+  t.reverse_run(7, 3);  // across the array end
   t.swap_nodes(2, 9);
   t.undo_to(mark);
   ArrayTour u(start);
