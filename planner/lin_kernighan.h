@@ -18,8 +18,10 @@ namespace romie::planner {
 
 class LinKernighan {
  public:
-  // candidates[i]: the nodes LK may join i to, best first
-  LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates);
+  // candidates[i]: the nodes LK may join i to, best first. `alternate_chains`: the alternate
+  // first step goes on as a chain (LK's paper); false keeps only its closing 3-opt moves
+  LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates,
+               bool alternate_chains = true);
 
   // improves `tour` until no node in the queue yields an improving move; returns the gain
   double optimize(ArrayTour& tour);
@@ -36,6 +38,7 @@ class LinKernighan {
   const Problem& problem_;
   const std::vector<std::vector<int>>& candidates_;
   std::vector<std::vector<double>> candidate_cost_;  // cost of each candidate edge
+  bool alternate_chains_;
   int max_depth_ = 10;  // measured on ity_1000: deeper chains cost more time than they return
   std::vector<int> queue_;
   size_t head_ = 0;

@@ -13,8 +13,9 @@ constexpr double kEps = 1e-9;
 
 }  // namespace
 
-LinKernighan::LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates)
-    : problem_(problem), candidates_(candidates), queued_(problem.size(), 0) {
+LinKernighan::LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates,
+                           bool alternate_chains)
+    : problem_(problem), candidates_(candidates), alternate_chains_(alternate_chains), queued_(problem.size(), 0) {
   candidate_cost_.resize(candidates.size());
   for (size_t i = 0; i < candidates.size(); ++i)
     for (int j : candidates[i]) candidate_cost_[i].push_back(problem.cost(static_cast<int>(i), j));
@@ -172,6 +173,7 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
           const double open = g3 + problem_.cost(t5, t6);
           const double closed = open - problem_.cost(t6, t1);
           if (closed <= kEps) {
+            if (!alternate_chains_) continue;
             // a chain from t6 needs a candidate edge cheaper than the gain so far
             bool can_go_on = false;
             for (double c : candidate_cost_[t6]) can_go_on |= c < open - kEps;

@@ -26,6 +26,38 @@ TEST(LinKernighan, GainIsTheTourCostItRemoves) {
   }
 }
 
+// LK's alternate first step going on as a chain reaches moves that its closing 3-opt moves and
+// the 2-opt chains do not: it improves true local optima of the search without it
+TEST(LinKernighan, AlternateChainsImproveOnTheClosedOnlySearch) {
+  int improved = 0;
+  for (unsigned seed = 9; seed < 15; ++seed) {
+    const SiteSet sites = testing::random_planar(800, seed);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    auto local_optimum = [&](LinKernighan& lk, ArrayTour& tour) {
+      for (int pass = 0; pass < 100; ++pass) {  // until a full pass finds nothing
+        lk.activate_all(tour);
+        if (lk.optimize(tour) <= 0) return true;
+      }
+      return false;
+    };
+    ArrayTour tour(path_cheapest_arc(p));
+    LinKernighan closed_only(p, c.alpha_candidates(), false), chained(p, c.alpha_candidates(), true);
+    ASSERT_TRUE(local_optimum(closed_only, tour));
+    const double before = p.tour_cost(tour.nodes());
+    chained.activate_all(tour);
+    const double gain = chained.optimize(tour);
+    EXPECT_NEAR(before - gain, p.tour_cost(tour.nodes()), 1e-6);
+    EXPECT_TRUE(is_valid_tour(p, tour.nodes()));
+    improved += gain > 1e-6;
+    // and the closed-only search finds nothing in what the chained one leaves
+    ASSERT_TRUE(local_optimum(chained, tour));
+    closed_only.activate_all(tour);
+    EXPECT_EQ(closed_only.optimize(tour), 0.0) << "seed " << seed;
+  }
+  EXPECT_GE(improved, 3) << "of 6 fields";  // 5 of 6 when written
+}
+
 TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   const SiteSet sites = testing::random_planar(200, 6);
   ProblemSpec spec;
