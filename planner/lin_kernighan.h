@@ -23,6 +23,7 @@ class LinKernighan {
   LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates,
                bool alternate_chains = true);
 
+  void set_alternate_chains(bool on) { alternate_chains_ = on; }
   // improves `tour` until no node in the queue yields an improving move; returns the gain
   double optimize(ArrayTour& tour);
   // queue a node whose neighbourhood changed (don't-look bit off)
@@ -59,8 +60,8 @@ struct IteratedLkOptions {
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
 // rearrangements at the longest edges; kicks.h), each kept only if LK brings the tour back no
-// longer than before. Up to 2000 nodes the kicks are split between two independent trials
-// from that optimum and the shorter result is kept
+// longer than before. Up to 2000 nodes six independent trials from that optimum race on a tenth
+// of the budget each, and the shortest goes on with the rest
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,

@@ -225,7 +225,8 @@ long default_kicks(const Problem& problem) {
 
 namespace {
 
-constexpr int kTwoTrialsMaxNodes = 2000;
+constexpr int kRaceMaxNodes = 2000;
+constexpr int kRaceTrials = 6;
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
@@ -274,38 +275,54 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         long* kicks_done) {
   const int n = problem.size();
   ArrayTour tour(initial);
-  LinKernighan lk(problem, candidates);
+  // the first descent keeps only the alternate step's closing moves: the trials then start from
+  // a local optimum with more left to find (seeds 1-6: ity_500 closed 3 of 6 runs 0.17-0.19 %
+  // above the optimum with the chained descent, none without; ity_500 open 4 of 6 -> 0 of 6)
+  LinKernighan lk(problem, candidates, false);
   lk.activate_all(tour);
   lk.optimize(tour);
+  lk.set_alternate_chains(true);
   tour.clear_journal();
   if (n < 8) {
     if (kicks_done) *kicks_done = 0;
     return tour.nodes();
   }
-  // up to 2000 nodes, two independent trials from the same local optimum, half the budget (and
-  // time) each, the shorter kept: runs can settle in different orders of a clustered field or at
-  // different ends of an open route, and two halves beat one whole there (seeds 1-5: c1000 open
-  // 0.47 % -> 0.06 % above the best found, ity_500 open 0.09 % -> 0.05 %) while matching it on
-  // uniform fields. At 10 000 sites the halves were 0.04 % longer, so large fields keep one trial
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
-  if (n > kTwoTrialsMaxNodes) {
+  if (n > kRaceMaxNodes) {
     const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
                               options.lower_bound);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
-  const Deadline whole(options.time_limit_s), first_half(options.time_limit_s / 2);
-  ArrayTour second(tour.nodes());
-  long k = kick_until(problem, candidates, lk, tour, options.seed, budget / 2, first_half, options.lower_bound);
-  if (problem.tour_cost(tour.nodes()) <= meets_bound_below(options.lower_bound)) {
-    if (kicks_done) *kicks_done = k;
-    return tour.nodes();  // optimal: the second trial cannot do better
+  // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
+  // the budget (and of the time) each, then the shortest goes on with the rest. Runs settle
+  // early in different cluster orders or open-route ends, and a tenth is enough to tell them
+  // apart (seeds 1-6, against two trials of half the budget each: ity_500 closed 3 -> 0 runs
+  // and open 4 -> 0 runs above 0.1 %; the six generated fields of BENCHMARK.md the same within
+  // seed noise). At 10 000 sites splitting the budget made tours 0.04 % longer: one trial there
+  const double proven = meets_bound_below(options.lower_bound);
+  const long share = std::max<long>(1, budget / 10);
+  const Deadline whole(options.time_limit_s);
+  long k = 0;
+  std::vector<int> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < kRaceTrials; ++t) {
+    ArrayTour trial(tour.nodes());
+    // trial seeds step by splitmix64's increment, so the streams differ
+    k += kick_until(problem, candidates, lk, trial, options.seed + 0x9E3779B97F4A7C15ULL * t, share,
+                    Deadline(options.time_limit_s * (t + 1) / 10 - whole.elapsed()), options.lower_bound);
+    const double cost = problem.tour_cost(trial.nodes());
+    if (cost < best_cost - 1e-7) best_cost = cost, best = trial.nodes();
+    if (cost <= proven) break;  // optimal: no other trial can do better
   }
-  // the second trial's seed: the first plus splitmix64's increment, so the streams differ
-  k += kick_until(problem, candidates, lk, second, options.seed + 0x9E3779B97F4A7C15ULL, budget - budget / 2, whole,
-                  options.lower_bound);
+  if (best_cost > proven) {
+    ArrayTour winner(best);
+    k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
+                    std::max<long>(0, budget - k), whole, options.lower_bound);
+    best = winner.nodes();
+  }
   if (kicks_done) *kicks_done = k;
-  return problem.tour_cost(second.nodes()) < problem.tour_cost(tour.nodes()) - 1e-7 ? second.nodes() : tour.nodes();
+  return best;
 }
 
 }  // namespace romie::planner
