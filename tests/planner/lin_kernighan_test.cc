@@ -73,9 +73,26 @@ TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   lk.optimize(lk_only);
   IteratedLkOptions o;
   o.kicks = 2000;
-  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, nullptr);
+  long kicks = 0;
+  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
   EXPECT_TRUE(is_valid_tour(p, ilk));
   EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only.nodes()));
+  EXPECT_EQ(kicks, 2000);  // the race's six trials and its winner spend the whole budget
+}
+
+// a tour that meets the proven bound is optimal: with a bound above any tour no kick is made,
+// in the race or after it
+TEST(IteratedLinKernighan, MakesNoKickOnceTheBoundIsMet) {
+  const SiteSet sites = testing::random_planar(200, 7);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  IteratedLkOptions o;
+  o.kicks = 2000;
+  o.lower_bound = 1e12;
+  long kicks = -1;
+  const auto tour = iterated_lin_kernighan(p, c.alpha_candidates(), path_cheapest_arc(p), o, &kicks);
+  EXPECT_TRUE(is_valid_tour(p, tour));
+  EXPECT_EQ(kicks, 0);
 }
 
 }  // namespace
