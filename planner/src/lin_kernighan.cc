@@ -180,9 +180,11 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
             if (!can_go_on) continue;
           }
           const size_t mark = tour.mark();
-          if (v == 0) {  // t1 [t2..t5][t6..t3] t4 -> t1 [t5..t2][t6..t3] t4 -> t1 [t3..t6][t2..t5] t4
-            two_opt(t1, t2, t5, t6), two_opt(t1, t5, t3, t4), two_opt(t1, t3, t6, t2);  // -> t1 [t6..t3][t2..t5] t4
-          } else {       // t1 [t2..t6][t5..t3] t4 -> t1 [t6..t2][t5..t3] t4 -> t1 [t6..t2][t3..t5] t4
+          // v 0: t1 [t2..t5][t6..t3] t4 -> [t5..t2][t6..t3] -> [t3..t6][t2..t5] -> [t6..t3][t2..t5]
+          // v 1: t1 [t2..t6][t5..t3] t4 -> [t6..t2][t5..t3] -> [t6..t2][t3..t5]
+          if (v == 0) {
+            two_opt(t1, t2, t5, t6), two_opt(t1, t5, t3, t4), two_opt(t1, t3, t6, t2);
+          } else {
             two_opt(t1, t2, t6, t5), two_opt(t2, t5, t3, t4);
           }
           touched_.insert(touched_.end(), {t2, t3, t4, t5, t6});
@@ -215,7 +217,7 @@ double meets_bound_below(double bound) {
 
 long default_kicks(const Problem& problem) {
   // 8 per node is about 0.2 s at 200 sites and 1.7 s at 1000 here (the alternate step's chains
-  // make each kick about 1.7x dearer than 13 per node were before them); growth slows past 2000
+  // make each kick about 2x dearer; it was 13 per node before them); growth slows past 2000
   // so that 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which
   // makes each kick dearer again and each one more useful: they get two thirds
   const long n = problem.size();
@@ -276,8 +278,8 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const int n = problem.size();
   ArrayTour tour(initial);
   // the first descent keeps only the alternate step's closing moves: the trials then start from
-  // a local optimum with more left to find (seeds 1-6: ity_500 closed 3 of 6 runs 0.17-0.19 %
-  // above the optimum with the chained descent, none without; ity_500 open 4 of 6 -> 0 of 6)
+  // a local optimum with more left to find (seeds 1-10, runs above 0.1 % from a chained descent
+  // -> from this one: ity_500 closed 3 -> 0, open 2 -> 0, c1200_5 closed 6 -> 5)
   LinKernighan lk(problem, candidates, false);
   lk.activate_all(tour);
   lk.optimize(tour);
@@ -297,9 +299,10 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
   // the budget (and of the time) each, then the shortest goes on with the rest. Runs settle
   // early in different cluster orders or open-route ends, and a tenth is enough to tell them
-  // apart (seeds 1-6, against two trials of half the budget each: ity_500 closed 3 -> 0 runs
-  // and open 4 -> 0 runs above 0.1 %; the six generated fields of BENCHMARK.md the same within
-  // seed noise). At 10 000 sites splitting the budget made tours 0.04 % longer: one trial there
+  // apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
+  // ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed 4 -> 3, c1200_5 closed 6 -> 5; u2k
+  // closed is 0.05-0.16 % worse, but c1500_40 closed needs it). At 10 000 sites splitting the
+  // budget made tours 0.04 % longer: one trial there
   const double proven = meets_bound_below(options.lower_bound);
   const long share = std::max<long>(1, budget / 10);
   const Deadline whole(options.time_limit_s);
