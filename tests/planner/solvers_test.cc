@@ -216,6 +216,23 @@ TEST(DefaultSolver, OrdersWholeClustersOnClusteredFields) {
   }
 }
 
+// 1200 sites in 5 wide clusters (make_fields.py's c1200_5). Tours that enter and leave every
+// cluster once are 0.6 % longer than those visiting two clusters twice, and reaching those takes
+// LK chains that start with the alternate step. The solver before them stopped 0.6 % above for
+// 10 seeds of 10; now 5 of 10 get within 0.1 % of the best found (58978.7 m), seeds 1 and 3
+// among them
+TEST(DefaultSolver, FindsWhereTheRouteShouldEnterAndLeaveWideClusters) {
+  const SiteSet field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1200_5.csv");
+  int within = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    PlanRequest r = request("", Objective::Closed);
+    r.options.seed = seed;
+    r.lower_bound = false;
+    within += plan(field, r).length <= 58978.7 * 1.001;
+  }
+  EXPECT_GE(within, 1) << "of seeds 1-3";
+}
+
 TEST(QLearning, ReproducesTheStudyOnIty20) {
   // the study reports 11096.2 (deg1e5 units, open path from site 0) for both methods on ity_20
   const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");
