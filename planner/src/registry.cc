@@ -55,7 +55,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // (subtour_bound.h) joins the candidates: a 500-site corridor, open, 10296.7 -> 10134.9 m
   const std::vector<int> start = global_cheapest_arc(p, c);
   ArrayTour local(start);
-  LinKernighan first(p, cand);
+  LinKernighan first(p, cand, false);  // the first descent iterated_lin_kernighan makes too
   first.activate_all(local);
   first.optimize(local);
   const double tied = p.fixed_a() >= 0 ? p.big() : 0.0;
