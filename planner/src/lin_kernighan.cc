@@ -229,6 +229,7 @@ namespace {
 
 constexpr int kRaceMaxNodes = 2000;
 constexpr int kRaceTrials = 6;
+constexpr int kRaceParts = 10;  // each trial gets one part of the budget and of the time limit
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
@@ -304,7 +305,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   // closed is 0.05-0.16 % worse, but c1500_40 closed needs it). At 10 000 sites splitting the
   // budget made tours 0.04 % longer: one trial there
   const double proven = meets_bound_below(options.lower_bound);
-  const long share = std::max<long>(1, budget / 10);
+  const long share = std::max<long>(1, budget / kRaceParts);
   const Deadline whole(options.time_limit_s);
   long k = 0;
   std::vector<int> best;
@@ -313,7 +314,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     ArrayTour trial(tour.nodes());
     // trial seeds step by splitmix64's increment, so the streams differ
     k += kick_until(problem, candidates, lk, trial, options.seed + 0x9E3779B97F4A7C15ULL * t, share,
-                    Deadline(options.time_limit_s * (t + 1) / 10 - whole.elapsed()), options.lower_bound);
+                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), options.lower_bound);
     const double cost = problem.tour_cost(trial.nodes());
     if (cost < best_cost - 1e-7) best_cost = cost, best = trial.nodes();
     if (cost <= proven) break;  // optimal: no other trial can do better
