@@ -39,6 +39,7 @@ class LinKernighan {
   const Problem& problem_;
   const std::vector<std::vector<int>>& candidates_;
   std::vector<std::vector<double>> candidate_cost_;  // cost of each candidate edge
+  std::vector<double> cheapest_candidate_;           // per node, its cheapest candidate edge
   bool alternate_chains_;
   int max_depth_ = 10;  // measured on ity_1000: deeper chains cost more time than they return
   std::vector<int> queue_;

@@ -17,8 +17,12 @@ LinKernighan::LinKernighan(const Problem& problem, const std::vector<std::vector
                            bool alternate_chains)
     : problem_(problem), candidates_(candidates), alternate_chains_(alternate_chains), queued_(problem.size(), 0) {
   candidate_cost_.resize(candidates.size());
+  cheapest_candidate_.assign(candidates.size(), std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < candidates.size(); ++i)
-    for (int j : candidates[i]) candidate_cost_[i].push_back(problem.cost(static_cast<int>(i), j));
+    for (int j : candidates[i]) {
+      candidate_cost_[i].push_back(problem.cost(static_cast<int>(i), j));
+      cheapest_candidate_[i] = std::min(cheapest_candidate_[i], candidate_cost_[i].back());
+    }
   queue_.reserve(problem.size() * 2);
 }
 
@@ -175,9 +179,7 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
           if (closed <= kEps) {
             if (!alternate_chains_) continue;
             // a chain from t6 needs a candidate edge cheaper than the gain so far
-            bool can_go_on = false;
-            for (double c : candidate_cost_[t6]) can_go_on |= c < open - kEps;
-            if (!can_go_on) continue;
+            if (cheapest_candidate_[t6] >= open - kEps) continue;
           }
           const size_t mark = tour.mark();
           // v 0: t1 [t2..t5][t6..t3] t4 -> [t5..t2][t6..t3] -> [t3..t6][t2..t5] -> [t6..t3][t2..t5]
