@@ -11,6 +11,7 @@ add_library(romie_planner
   src/local_search.cc
   src/metaheuristics.cc
   src/neighbours.cc
+  src/partition_crossover.cc
   src/plan.cc
   src/problem.cc
   src/q_learning.cc

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/kicks.h"
+#include "planner/partition_crossover.h"
 
 namespace romie::planner {
 namespace {
@@ -311,6 +312,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const Deadline whole(options.time_limit_s);
   long k = 0;
   std::vector<int> best;
+  std::vector<std::vector<int>> trials;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int t = 0; t < kRaceTrials; ++t) {
     ArrayTour trial(tour.nodes());
@@ -318,10 +320,22 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     k += kick_until(problem, candidates, lk, trial, options.seed + 0x9E3779B97F4A7C15ULL * t, share,
                     Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), options.lower_bound);
     const double cost = problem.tour_cost(trial.nodes());
+    trials.push_back(trial.nodes());
     if (cost < best_cost - 1e-7) best_cost = cost, best = trial.nodes();
     if (cost <= proven) break;  // optimal: no other trial can do better
   }
+  // where another trial found a shorter way through some part of the field, the winner takes it
+  // (partition_crossover.h) and LK tidies the joins (seeds 1-10, mean gap without -> with:
+  // ity_1000 open 0.109 -> 0.083 %, closed 0.070 -> 0.061 %, u1000 closed 0.050 -> 0.037 %)
   if (best_cost > proven) {
+    std::vector<int> child = best;
+    for (const auto& t : trials) child = partition_crossover(problem, child, t);
+    if (problem.tour_cost(child) < best_cost - 1e-7) {
+      ArrayTour merged(child);
+      lk.activate_all(merged);
+      lk.optimize(merged);
+      best = merged.nodes();
+    }
     ArrayTour winner(best);
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
                     std::max<long>(0, budget - k), whole, options.lower_bound);

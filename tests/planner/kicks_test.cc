@@ -8,6 +8,7 @@
 
 #include "planner/construction.h"
 #include "test_sites.h"
+#include "test_tours.h"
 
 namespace romie::planner {
 namespace {
@@ -25,15 +26,6 @@ std::vector<int> rearranged(const std::vector<int>& tour, const int p[4], const 
   return out;
 }
 
-std::set<std::pair<int, int>> edges(const std::vector<int>& tour) {
-  std::set<std::pair<int, int>> e;
-  for (size_t i = 0; i < tour.size(); ++i) {
-    const int a = tour[i], b = tour[(i + 1) % tour.size()];
-    e.insert({std::min(a, b), std::max(a, b)});
-  }
-  return e;
-}
-
 TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
   std::vector<int> tour(12);
   for (int i = 0; i < 12; ++i) tour[i] = i;
@@ -45,7 +37,7 @@ TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
       Arrangement a{};
       for (int k = 0; k < 3; ++k) a.order[k] = order[k], a.reversed[k] = (bits >> k) & 1;
       const auto t = rearranged(tour, p, a);
-      const auto new_edges = edges(t);
+      const auto new_edges = testing::edge_set(t);
       bool kept = false;
       for (int c = 0; c < 4; ++c) kept |= new_edges.count({p[c], (p[c] + 1) % 12}) > 0;
       if (!kept) expected.insert(t);
@@ -99,7 +91,7 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
       double delta = 0;
       ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), ends, &delta));
       EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
-      const auto before = edges(start), after = edges(tour.nodes());
+      const auto before = testing::edge_set(start), after = testing::edge_set(tour.nodes());
       for (int c = 0; c < 4; ++c) {
         const int u = ends[2 * c], v = ends[2 * c + 1];
         EXPECT_EQ(before.count({std::min(u, v), std::max(u, v)}), 1u);
