@@ -62,7 +62,8 @@ struct IteratedLkOptions {
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
 // rearrangements at the longest edges; kicks.h), each kept only if LK brings the tour back no
 // longer than before. Up to 2000 nodes six independent trials from that optimum race on a tenth
-// of the budget each, and the shortest goes on with the rest
+// of the budget each, and the shortest goes on with the rest, taking the other trials' better
+// parts by partition crossover before and after
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,

@@ -273,6 +273,21 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   return k;
 }
 
+// `tour` crossed with each of `others` in turn (partition_crossover.h), then LK from every node
+// where that made it shorter: wherever another tour has a shorter way through some part of the
+// field, `tour` takes it (seeds 1-10, mean gap without -> with, after the race and at the end:
+// ity_1000 closed 0.070 -> 0.056 %, open 0.109 -> 0.084 %, u1000 closed 0.050 -> 0.037 %)
+std::vector<int> with_better_parts(const Problem& problem, LinKernighan& lk, const std::vector<int>& tour,
+                                   const std::vector<std::vector<int>>& others) {
+  std::vector<int> child = tour;
+  for (const auto& other : others) child = partition_crossover(problem, child, other);
+  if (problem.tour_cost(child) >= problem.tour_cost(tour) - 1e-7) return tour;
+  ArrayTour merged(child);
+  lk.activate_all(merged);
+  lk.optimize(merged);
+  return merged.nodes();
+}
+
 }  // namespace
 
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
@@ -301,7 +316,8 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     return tour.nodes();
   }
   // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
-  // the budget (and of the time) each, then the shortest goes on with the rest. Runs settle
+  // the budget (and of the time) each, then the shortest takes the others' better parts and goes
+  // on with the rest. Runs settle
   // early in different cluster orders or open-route ends, and a tenth is enough to tell them
   // apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
   // ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed 4 -> 3, c1200_5 closed 6 -> 5; u2k
@@ -324,22 +340,13 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     if (cost < best_cost - 1e-7) best_cost = cost, best = trial.nodes();
     if (cost <= proven) break;  // optimal: no other trial can do better
   }
-  // where another trial found a shorter way through some part of the field, the winner takes it
-  // (partition_crossover.h) and LK tidies the joins (seeds 1-10, mean gap without -> with:
-  // ity_1000 open 0.109 -> 0.083 %, closed 0.070 -> 0.061 %, u1000 closed 0.050 -> 0.037 %)
   if (best_cost > proven) {
-    std::vector<int> child = best;
-    for (const auto& t : trials) child = partition_crossover(problem, child, t);
-    if (problem.tour_cost(child) < best_cost - 1e-7) {
-      ArrayTour merged(child);
-      lk.activate_all(merged);
-      lk.optimize(merged);
-      best = merged.nodes();
-    }
+    best = with_better_parts(problem, lk, best, trials);
     ArrayTour winner(best);
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
                     std::max<long>(0, budget - k), whole, options.lower_bound);
-    best = winner.nodes();
+    // and once more at the end, for the parts the winner's own kicks never improved
+    best = with_better_parts(problem, lk, winner.nodes(), trials);
   }
   if (kicks_done) *kicks_done = k;
   return best;
