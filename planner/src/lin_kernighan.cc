@@ -275,8 +275,8 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
 
 // `tour` crossed with each of `others` in turn (partition_crossover.h), then LK from every node
 // where that made it shorter: wherever another tour has a shorter way through some part of the
-// field, `tour` takes it (seeds 1-10, mean gap without -> with, after the race and at the end:
-// ity_1000 closed 0.070 -> 0.056 %, open 0.109 -> 0.084 %, u1000 closed 0.050 -> 0.037 %)
+// field, `tour` takes it (seeds 1-20, mean gap without -> with, after the race and at the end:
+// ity_1000 closed 0.071 -> 0.065 %, open 0.133 -> 0.114 %, u1000 closed 0.057 -> 0.049 %)
 std::vector<int> with_better_parts(const Problem& problem, LinKernighan& lk, const std::vector<int>& tour,
                                    const std::vector<std::vector<int>>& others) {
   std::vector<int> child = tour;
