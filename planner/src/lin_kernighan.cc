@@ -317,9 +317,8 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   }
   // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
   // the budget (and of the time) each, then the shortest takes the others' better parts and goes
-  // on with the rest. Runs settle
-  // early in different cluster orders or open-route ends, and a tenth is enough to tell them
-  // apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
+  // on with the rest. Runs settle early in different cluster orders or open-route ends, and a
+  // tenth is enough to tell them apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
   // ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed 4 -> 3, c1200_5 closed 6 -> 5; u2k
   // closed is 0.05-0.16 % worse, but c1500_40 closed needs it). At 10 000 sites splitting the
   // budget made tours 0.04 % longer: one trial there
@@ -327,8 +326,8 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const long share = std::max<long>(1, budget / kRaceParts);
   const Deadline whole(options.time_limit_s);
   long k = 0;
-  std::vector<int> best;
   std::vector<std::vector<int>> trials;
+  size_t shortest = 0;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int t = 0; t < kRaceTrials; ++t) {
     ArrayTour trial(tour.nodes());
@@ -337,12 +336,12 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
                     Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), options.lower_bound);
     const double cost = problem.tour_cost(trial.nodes());
     trials.push_back(trial.nodes());
-    if (cost < best_cost - 1e-7) best_cost = cost, best = trial.nodes();
+    if (cost < best_cost - 1e-7) best_cost = cost, shortest = trials.size() - 1;
     if (cost <= proven) break;  // optimal: no other trial can do better
   }
+  std::vector<int> best = trials[shortest];
   if (best_cost > proven) {
-    best = with_better_parts(problem, lk, best, trials);
-    ArrayTour winner(best);
+    ArrayTour winner(with_better_parts(problem, lk, best, trials));
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
                     std::max<long>(0, budget - k), whole, options.lower_bound);
     // and once more at the end, for the parts the winner's own kicks never improved

@@ -1,12 +1,19 @@
 #include "planner/partition_crossover.h"
 
 #include <algorithm>
+#include <numeric>
 #include <lemon/connectivity.h>
 #include <lemon/smart_graph.h>
 
 namespace romie::planner {
 
 namespace {
+
+// whether w is a neighbour of u on `tour`, whose node positions are `pos`
+bool adjacent(const std::vector<int>& tour, const std::vector<int>& pos, int u, int w) {
+  const int n = static_cast<int>(tour.size()), p = pos[u];
+  return tour[(p + 1) % n] == w || tour[(p + n - 1) % n] == w;
+}
 
 // a maximal stretch of one tour's consecutive nodes with the same component label
 struct Run {
@@ -66,10 +73,6 @@ std::vector<int> cross(const std::vector<int>& base, const std::vector<int>& oth
   const int n = static_cast<int>(base.size());
   std::vector<int> pos_base(n), pos_other(n);
   for (int i = 0; i < n; ++i) pos_base[base[i]] = i, pos_other[other[i]] = i;
-  auto adjacent = [n](const std::vector<int>& tour, const std::vector<int>& pos, int u, int w) {
-    const int p = pos[u];
-    return tour[(p + 1) % n] == w || tour[(p + n - 1) % n] == w;
-  };
 
   // the components of the edges only one parent has
   lemon::SmartGraph g;
@@ -178,17 +181,13 @@ std::vector<int> partition_crossover(const Problem& problem, const std::vector<i
   // neighbours in any child, so removing v' gives a tour again
   std::vector<int> pos_base(n), pos_other(n);
   for (int i = 0; i < n; ++i) pos_base[base[i]] = i, pos_other[other[i]] = i;
-  std::vector<int> ghost(n, -1), original;
-  for (int v = 0; v < n; ++v) original.push_back(v);
-  auto shares_an_edge = [&](int v) {
-    const int p = pos_other[v];
-    const int x = other[(p + 1) % n], y = other[(p + n - 1) % n];
-    const int q = pos_base[v];
-    const int u = base[(q + 1) % n], w = base[(q + n - 1) % n];
-    return x == u || x == w || y == u || y == w;
-  };
+  std::vector<int> ghost(n, -1), original(n);
+  std::iota(original.begin(), original.end(), 0);
   for (int v = 0; v < n; ++v) {
-    if (!shares_an_edge(v)) ghost[v] = static_cast<int>(original.size()), original.push_back(v);
+    const int p = pos_other[v];
+    const bool shares_an_edge = adjacent(base, pos_base, v, other[(p + 1) % n]) ||
+                                adjacent(base, pos_base, v, other[(p + n - 1) % n]);
+    if (!shares_an_edge) ghost[v] = static_cast<int>(original.size()), original.push_back(v);
   }
   auto extended = [&](const std::vector<int>& tour) {
     std::vector<int> t;
