@@ -4,6 +4,7 @@ add_library(romie_planner
   src/construction_common.cc
   src/construction_insertion.cc
   src/construction_path.cc
+  src/edge_assembly.cc
   src/exact.cc
   src/held_karp_bound.cc
   src/kicks.cc

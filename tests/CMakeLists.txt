@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(romie_tests
   planner/array_tour_test.cc
+  planner/edge_assembly_test.cc
   planner/held_karp_bound_test.cc
   planner/kicks_test.cc
   planner/lin_kernighan_test.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/edge_assembly.h"
 #include "planner/kicks.h"
 #include "planner/partition_crossover.h"
 
@@ -273,19 +274,47 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   return k;
 }
 
+// `tour` offered the other tours' AB-cycles one at a time (edge_assembly.h), each child brought
+// to a local optimum by LK from the nodes it changed and kept when shorter: the entangled
+// differences that partition crossover must leave whole
+std::vector<int> with_assembled_parts(const Problem& problem, const std::vector<std::vector<int>>& candidates,
+                                      LinKernighan& lk, const std::vector<int>& tour,
+                                      const std::vector<std::vector<int>>& others, std::uint64_t seed) {
+  std::vector<int> best = tour, child, touched;
+  double best_cost = problem.tour_cost(best);
+  for (size_t o = 0; o < others.size(); ++o) {
+    for (const auto& cycle : ab_cycles(best, others[o], seed + o)) {
+      if (!assemble(problem, candidates, best, cycle, &child, &touched)) continue;
+      ArrayTour t(child);
+      for (int c : touched) lk.activate(c);
+      lk.optimize(t);
+      const double cost = problem.tour_cost(t.nodes());
+      if (cost < best_cost - 1e-7) best = t.nodes(), best_cost = cost;
+    }
+  }
+  return best;
+}
+
 // `tour` crossed with each of `others` in turn (partition_crossover.h), then LK from every node
-// where that made it shorter: wherever another tour has a shorter way through some part of the
-// field, `tour` takes it (seeds 1-20, mean gap without -> with, after the race and at the end:
-// ity_1000 closed 0.071 -> 0.065 %, open 0.133 -> 0.114 %, u1000 closed 0.057 -> 0.049 %)
-std::vector<int> with_better_parts(const Problem& problem, LinKernighan& lk, const std::vector<int>& tour,
-                                   const std::vector<std::vector<int>>& others) {
+// where that made it shorter, then offered their AB-cycles: wherever another tour has a shorter
+// way through some part of the field, `tour` takes it. Seeds 1-20, mean gap with neither ->
+// with the crossover -> with both, after the race and at the end: ity_1000 closed 0.071 ->
+// 0.066 -> 0.060 %, open 0.133 -> 0.115 -> 0.104 %, c1200_5 closed 0.355 -> 0.352 -> 0.314 %,
+// u1000 open 0.099 -> 0.102 -> 0.076 %
+std::vector<int> with_better_parts(const Problem& problem, const std::vector<std::vector<int>>& candidates,
+                                   LinKernighan& lk, const std::vector<int>& tour,
+                                   const std::vector<std::vector<int>>& others, std::uint64_t seed) {
   std::vector<int> child = tour;
   for (const auto& other : others) child = partition_crossover(problem, child, other);
-  if (problem.tour_cost(child) >= problem.tour_cost(tour) - 1e-7) return tour;
-  ArrayTour merged(child);
-  lk.activate_all(merged);
-  lk.optimize(merged);
-  return merged.nodes();
+  if (problem.tour_cost(child) < problem.tour_cost(tour) - 1e-7) {
+    ArrayTour merged(child);
+    lk.activate_all(merged);
+    lk.optimize(merged);
+    child = merged.nodes();
+  } else {
+    child = tour;
+  }
+  return with_assembled_parts(problem, candidates, lk, child, others, seed);
 }
 
 }  // namespace
@@ -316,8 +345,8 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     return tour.nodes();
   }
   // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
-  // the budget (and of the time) each, then the shortest takes the others' better parts and goes
-  // on with the rest. Runs settle early in different cluster orders or open-route ends, and a
+  // the budget (and of the time) each, then each takes the others' better parts and the shortest
+  // child goes on with the rest. Runs settle early in different cluster orders or open-route ends, and a
   // tenth is enough to tell them apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
   // ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed 4 -> 3, c1200_5 closed 6 -> 5; u2k
   // closed is 0.05-0.16 % worse, but c1500_40 closed needs it). At 10 000 sites splitting the
@@ -341,11 +370,22 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   }
   std::vector<int> best = trials[shortest];
   if (best_cost > proven) {
-    ArrayTour winner(with_better_parts(problem, lk, best, trials));
+    // every trial takes the others' better parts, the shortest first, and the shortest child goes
+    // on (seeds 1-20, from the shortest trial's child only -> from every trial's: ity_1000 open
+    // 0.104 -> 0.094 % mean, 9 -> 6 runs above 0.1 %; c1200_5 closed 0.313 -> 0.283 %)
+    double child_cost = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < trials.size(); ++i) {
+      const size_t t = (shortest + i) % trials.size();
+      if (i > 0 && whole.passed()) break;
+      std::vector<int> child = with_better_parts(problem, candidates, lk, trials[t], trials, options.seed + t);
+      const double cost = problem.tour_cost(child);
+      if (cost < child_cost - 1e-7) child_cost = cost, best = std::move(child);
+    }
+    ArrayTour winner(best);
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
                     std::max<long>(0, budget - k), whole, options.lower_bound);
     // and once more at the end, for the parts the winner's own kicks never improved
-    best = with_better_parts(problem, lk, winner.nodes(), trials);
+    best = with_better_parts(problem, candidates, lk, winner.nodes(), trials, options.seed + 1);
   }
   if (kicks_done) *kicks_done = k;
   return best;

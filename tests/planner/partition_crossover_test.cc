@@ -17,12 +17,7 @@ namespace {
 
 constexpr int kCircle = 60;
 
-// the polygon around testing::circle(60): the node at the k-th angle is 43k mod 60 (7 * 43 = 1 mod 60)
-std::vector<int> polygon() {
-  std::vector<int> t(kCircle);
-  for (int k = 0; k < kCircle; ++k) t[k] = 43 * k % kCircle;
-  return t;
-}
+std::vector<int> polygon() { return testing::circle60_polygon(); }
 
 // the polygon with the nodes at positions i..j (inclusive) in reverse order: one 2-opt move
 std::vector<int> reversed(std::vector<int> t, int i, int j) {
@@ -84,15 +79,7 @@ TEST(PartitionCrossover, ChildOfLocalOptimaIsNoLongerThanEitherParent) {
     SolveContext c(p);
     LinKernighan lk(p, c.alpha_candidates());
     std::mt19937 rng(3);
-    auto local_optimum = [&] {
-      std::vector<int> order(p.sites());
-      for (int i = 0; i < p.sites(); ++i) order[i] = i;
-      std::shuffle(order.begin() + 1, order.end(), rng);
-      ArrayTour t(p.tour_from_order(order));
-      lk.activate_all(t);
-      lk.optimize(t);
-      return t.nodes();
-    };
+    auto local_optimum = [&] { return testing::local_optimum_from_random_start(p, lk, rng); };
     int shorter_than_both = 0;
     for (int pair = 0; pair < 20; ++pair) {
       const std::vector<int> a = local_optimum(), b = local_optimum();
