@@ -298,9 +298,9 @@ std::vector<int> with_assembled_parts(const Problem& problem, const std::vector<
 // `tour` crossed with each of `others` in turn (partition_crossover.h), then LK from every node
 // where that made it shorter, then offered their AB-cycles: wherever another tour has a shorter
 // way through some part of the field, `tour` takes it. Seeds 1-20, mean gap with neither ->
-// with the crossover -> with both, after the race and at the end: ity_1000 closed 0.071 ->
-// 0.066 -> 0.060 %, open 0.133 -> 0.115 -> 0.104 %, c1200_5 closed 0.355 -> 0.352 -> 0.314 %,
-// u1000 open 0.099 -> 0.102 -> 0.076 %
+// with the crossover -> with both, for the shortest trial and at the end: ity_1000 closed
+// 0.071 -> 0.065 -> 0.060 %, open 0.133 -> 0.114 -> 0.104 %, c1200_5 closed 0.355 -> 0.352 ->
+// 0.313 %, u1000 open 0.099 -> 0.102 -> 0.076 %
 std::vector<int> with_better_parts(const Problem& problem, const std::vector<std::vector<int>>& candidates,
                                    LinKernighan& lk, const std::vector<int>& tour,
                                    const std::vector<std::vector<int>>& others, std::uint64_t seed) {
