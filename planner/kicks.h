@@ -44,6 +44,13 @@ void spatial_cuts(const ArrayTour& tour, const std::vector<std::vector<int>>& ca
 // cut points near one another in the tour: segments of at most 50 nodes (n >= 8)
 void segment_cuts(int n, std::mt19937_64& rng, int p[4]);
 
+// `count` double bridges one after another, each at four cut points drawn anywhere on the tour
+// (never at the tied edge), whatever they cost; `ends` gets the cut edges' end nodes, where LK
+// should repair. Far-reaching where the kicks above are local: it gives each racing trial of
+// iterated LK its own start, away from the basin the shared local optimum sits in
+void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng, int count,
+                            std::vector<int>* ends);
+
 // Cuts four of the tour's 12 longest edges (on an open route the free end is always in that
 // pool) and applies the cheapest arrangement over 4 random draws. Between clusters these edges
 // are the links, so this kick reorders whole clusters and moves the free end across the field,

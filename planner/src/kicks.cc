@@ -57,6 +57,23 @@ void segment_cuts(int n, std::mt19937_64& rng, int p[4]) {
   for (int c = 1; c < 4; ++c) p[c] = p[c - 1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
 }
 
+void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng, int count,
+                            std::vector<int>* ends) {
+  const int n = tour.size();
+  ends->clear();
+  if (n < 8) return;
+  for (int b = 0; b < count; ++b) {
+    int p[4];
+    for (int& x : p) x = static_cast<int>(rng() % static_cast<unsigned>(n));
+    std::sort(p, p + 4);
+    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3] || cuts_tied_edge(problem, tour, p)) continue;
+    int cut[8];
+    cut_ends(tour, p, cut);
+    arrange(tour, p, kDoubleBridge);
+    ends->insert(ends->end(), cut, cut + 8);
+  }
+}
+
 double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a) {
   const int n = tour.size();
   double delta = 0;

@@ -234,6 +234,7 @@ namespace {
 constexpr int kRaceMaxNodes = 2000;
 constexpr int kRaceTrials = 6;
 constexpr int kRaceParts = 10;  // each trial gets one part of the budget and of the time limit
+constexpr int kScatterNodesPerBridge = 25;
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
@@ -360,8 +361,23 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   double best_cost = std::numeric_limits<double>::infinity();
   for (int t = 0; t < kRaceTrials; ++t) {
     ArrayTour trial(tour.nodes());
+    const std::uint64_t trial_seed = options.seed + 0x9E3779B97F4A7C15ULL * t;
+    if (t > 0) {
+      // every trial but the first from its own local optimum: n/25 double bridges scattered over
+      // the tour, then LK. Trials from one optimum settled in the same cluster order and route
+      // end (c1500_40 open: 9 seeds of 10 1.9 % above the LP bound). Seeds 1-20, the same start
+      // -> own starts: c1200_5 closed 0.280 -> 0.020 % mean, ity_1000 open 0.094 -> 0.066 %,
+      // u1000 closed 0.045 -> 0.019 %, ity_1000 closed 0.060 -> 0.073 % (a bridge per 12, 50
+      // or 100 nodes was worse on ity_1000 open)
+      std::mt19937_64 rng(trial_seed ^ 0xD1B54A32D192ED03ULL);
+      std::vector<int> ends;
+      scatter_double_bridges(problem, trial, rng, std::max(1, n / kScatterNodesPerBridge), &ends);
+      for (int c : ends) lk.activate(c);
+      lk.optimize(trial);
+      trial.clear_journal();
+    }
     // trial seeds step by splitmix64's increment, so the streams differ
-    k += kick_until(problem, candidates, lk, trial, options.seed + 0x9E3779B97F4A7C15ULL * t, share,
+    k += kick_until(problem, candidates, lk, trial, trial_seed, share,
                     Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), options.lower_bound);
     const double cost = problem.tour_cost(trial.nodes());
     trials.push_back(trial.nodes());

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/construction.h"
+#include "planner/solver.h"
 #include "test_sites.h"
 #include "test_tours.h"
 
@@ -106,6 +107,52 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
     if (objective == Objective::Open) {
       EXPECT_GT(free_end_cuts, 0);
     }
+  }
+}
+
+// scattered double bridges reach across the whole tour, change it only at the ends they report,
+// never cut an open route's tie, and depend on the seed alone
+TEST(Kicks, ScatteredDoubleBridgesChangeTheTourOnlyAtTheirEnds) {
+  const SiteSet sites = testing::random_planar(400, 4);
+  for (Objective objective : {Objective::Closed, Objective::Open}) {
+    ProblemSpec spec;
+    spec.objective = objective;
+    const Problem problem(sites, spec);
+    const std::vector<int> start = path_cheapest_arc(problem);
+    auto scattered = [&](std::uint64_t seed, std::vector<int>* ends) {
+      ArrayTour tour(start);
+      std::mt19937_64 rng(seed);
+      scatter_double_bridges(problem, tour, rng, 16, ends);
+      return tour.nodes();
+    };
+    std::vector<int> ends, again;
+    const std::vector<int> t = scattered(3, &ends);
+    ASSERT_TRUE(is_valid_tour(problem, t));
+    EXPECT_EQ(scattered(3, &again), t);
+    EXPECT_NE(scattered(4, &again), t);
+    EXPECT_GE(ends.size(), 8u * 12);  // a draw that hits the tie or repeats a cut is skipped
+    const std::set<int> at(ends.begin(), ends.end());
+    const auto before = testing::edge_set(start), after = testing::edge_set(t);
+    int changed = 0;
+    for (const auto& e : after)
+      if (!before.count(e)) {
+        ++changed;
+        EXPECT_TRUE(at.count(e.first) && at.count(e.second));
+      }
+    EXPECT_GE(changed, 16);
+    if (problem.fixed_a() >= 0) {
+      EXPECT_TRUE(after.count({std::min(problem.fixed_a(), problem.fixed_b()), std::max(problem.fixed_a(), problem.fixed_b())}));
+    }
+    // the cut positions span the tour: some bridge moves a stretch more than a quarter of it away
+    const int n = problem.size();
+    std::vector<int> pos(n);
+    for (int i = 0; i < n; ++i) pos[t[i]] = i;
+    int far = 0;
+    for (int i = 0; i < n; ++i) {
+      const int d = std::abs(pos[start[i]] - i);
+      far += std::min(d, n - d) > n / 4;
+    }
+    EXPECT_GT(far, 0);
   }
 }
 

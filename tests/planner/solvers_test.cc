@@ -219,8 +219,8 @@ TEST(DefaultSolver, OrdersWholeClustersOnClusteredFields) {
 // 1200 sites in 5 wide clusters (make_fields.py's c1200_5). Tours that enter and leave every
 // cluster once are 0.6 % longer than those visiting two clusters twice, and reaching those takes
 // LK chains that start with the alternate step. The solver before them stopped 0.6 % above for
-// 10 seeds of 10; now 5 of 10 get within 0.1 % of the best found (58978.7 m), seeds 1 and 3
-// among them
+// 10 seeds of 10; with them 5 of 10 got within 0.1 % of the best found (58978.7 m), and since
+// the racing trials start from their own local optima, 19 of seeds 1-20 do
 TEST(DefaultSolver, FindsWhereTheRouteShouldEnterAndLeaveWideClusters) {
   const SiteSet field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1200_5.csv");
   int within = 0;
@@ -231,6 +231,23 @@ TEST(DefaultSolver, FindsWhereTheRouteShouldEnterAndLeaveWideClusters) {
     within += plan(field, r).length <= 58978.7 * 1.001;
   }
   EXPECT_GE(within, 1) << "of seeds 1-3";
+}
+
+// 1500 sites in 40 tight clusters (make_fields.py's c1500_40), open. The route's cluster order and
+// where it ends form basins that kicks near one another never leave: when every racing trial
+// started from the same local optimum, seeds 1 and 3 ended 1.9 % above the linear programme's
+// bound (58524.9 m) and seed 2 0.06 %. Since each trial starts from its own, seeds 1-3 end 0.74,
+// 0.95 and 0.06 % above it
+TEST(DefaultSolver, ChoosesTheClusterOrderOfAnOpenRouteOnManyTightClusters) {
+  const SiteSet field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1500_40.csv");
+  double sum = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    PlanRequest r = request("", Objective::Open);
+    r.options.seed = seed;
+    r.lower_bound = false;
+    sum += plan(field, r).length;
+  }
+  EXPECT_LE(sum / 3, 58524.9 * 1.01) << "mean of seeds 1-3";
 }
 
 TEST(QLearning, ReproducesTheStudyOnIty20) {
