@@ -220,12 +220,16 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // 8 per node is about 0.2 s at 200 sites and 1.7 s at 1000 here (the alternate step's chains
-  // make each kick about 2x dearer; it was 13 per node before them); growth slows past 2000
-  // so that 10 000 sites stay well inside 30 s. Open routes list the dummy everywhere, which
-  // makes each kick dearer again and each one more useful: they get two thirds
+  // 8 per node from 400 nodes is about 1.7 s at 1000 here (the alternate step's chains make
+  // each kick about 2x dearer; it was 13 per node before them); growth slows past 2000 so that
+  // 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per node, at least 1200, rising to 8
+  // at 400: since the racing trials start apart, a quarter fewer kicks at 200 sites left 14
+  // fields of 50-200 sites (10 seeds each, both objectives) with no run above 0.1 %, as before.
+  // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
+  // useful: they get two thirds
   const long n = problem.size();
-  const long kicks = std::max<long>(1500, std::min<long>(8 * n, 6000 + 5 * n));
+  const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200);
+  const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 5 * n));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 
