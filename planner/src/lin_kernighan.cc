@@ -223,8 +223,9 @@ long default_kicks(const Problem& problem) {
   // 8 per node from 400 nodes is about 1.7 s at 1000 here (the alternate step's chains make
   // each kick about 2x dearer; it was 13 per node before them); growth slows past 2000 so that
   // 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per node, at least 1200, rising to 8
-  // at 400: since the racing trials start apart, a quarter fewer kicks at 200 sites left 14
-  // fields of 50-200 sites (10 seeds each, both objectives) with no run above 0.1 %, as before.
+  // at 400: since the racing trials start apart, a quarter fewer kicks at 200 sites left 13
+  // fields of 50-200 sites (10 seeds each, both objectives) with no run above 0.1 %, as before
+  // (a uniform 250-site field, open, has 5-6 seeds of 10 above 0.1 % either way).
   // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
   // useful: they get two thirds
   const long n = problem.size();
