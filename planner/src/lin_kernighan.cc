@@ -220,16 +220,17 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // 8 per node from 400 nodes is about 1.7 s at 1000 here (the alternate step's chains make
-  // each kick about 2x dearer; it was 13 per node before them); growth slows past 2000 so that
-  // 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per node, at least 1200, rising to 8
-  // at 400: since the racing trials start apart, a quarter fewer kicks at 200 sites left 13
+  // 7.2 per node from 400 nodes is about 1.85 s at 1000 here with eight racing trials (the
+  // alternate step's chains make each kick about 2x dearer; it was 13 per node before them);
+  // growth slows past 2000 so that 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per
+  // node, at least 1200, rising to 7.2 at 400: since the racing trials start apart, a quarter
+  // fewer kicks at 200 sites left 13
   // fields of 50-200 sites (10 seeds each, both objectives) with no run above 0.1 %, as before
   // (a uniform 250-site field, open, has 5-6 seeds of 10 above 0.1 % either way).
   // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
   // useful: they get two thirds
   const long n = problem.size();
-  const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200);
+  const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200) * 60 / 100;
   const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 5 * n));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
@@ -237,8 +238,12 @@ long default_kicks(const Problem& problem) {
 namespace {
 
 constexpr int kRaceMaxNodes = 2000;
-constexpr int kRaceTrials = 6;
-constexpr int kRaceParts = 10;  // each trial gets one part of the budget and of the time limit
+// eight trials of a twelfth each against six of a tenth, with the budget 10 % smaller to pay for
+// the extra starts and crossovers (seeds 1-20, mean gap: ity_1000 closed 0.073 -> 0.054 %, open
+// 0.066 -> 0.059 % with 7 -> 4 runs above 0.1 %, ity_500 open 0.022 -> 0.013 %, u1000 open
+// 0.061 -> 0.046 %; u1000 closed 0.019 -> 0.030 %)
+constexpr int kRaceTrials = 8;
+constexpr int kRaceParts = 12;  // each trial gets one part of the budget and of the time limit
 constexpr int kScatterNodesPerBridge = 25;
 
 // kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
@@ -350,13 +355,13 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
-  // up to 2000 nodes a race: kRaceTrials independent trials from that local optimum, a tenth of
-  // the budget (and of the time) each, then each takes the others' better parts and the shortest
-  // child goes on with the rest. Runs settle early in different cluster orders or open-route ends, and a
-  // tenth is enough to tell them apart (seeds 1-10, runs above 0.1 % with two trials of half the budget each -> the race:
-  // ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed 4 -> 3, c1200_5 closed 6 -> 5; u2k
-  // closed is 0.05-0.16 % worse, but c1500_40 closed needs it). At 10 000 sites splitting the
-  // budget made tours 0.04 % longer: one trial there
+  // up to 2000 nodes a race: kRaceTrials trials, a kRaceParts-th of the budget (and of the
+  // time) each, then each takes the others' better parts and the shortest child goes on with
+  // the rest. Runs settle early in different cluster orders or open-route ends, and a small
+  // share is enough to tell them apart (seeds 1-10, runs above 0.1 % with two trials of half
+  // the budget each -> six of a tenth: ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed
+  // 4 -> 3, c1200_5 closed 6 -> 5; u2k closed is 0.05-0.16 % worse, but c1500_40 closed needs
+  // it). At 10 000 sites splitting the budget made tours 0.04 % longer: one trial there
   const double proven = meets_bound_below(options.lower_bound);
   const long share = std::max<long>(1, budget / kRaceParts);
   const Deadline whole(options.time_limit_s);
