@@ -235,19 +235,15 @@ TEST(DefaultSolver, FindsWhereTheRouteShouldEnterAndLeaveWideClusters) {
 
 // 1500 sites in 40 tight clusters (make_fields.py's c1500_40), open. The route's cluster order and
 // where it ends form basins that kicks near one another never leave: when every racing trial
-// started from the same local optimum, seeds 1 and 3 ended 1.9 % above the linear programme's
-// bound (58524.9 m) and seed 2 0.06 %. Since each trial starts from its own, seeds 1-3 end 0.74,
-// 0.95 and 0.06 % above it
+// started from the same local optimum, 9 seeds of 10 ended 1.9 % above the linear programme's
+// bound (58524.9 m), seed 1 among them. Since each trial starts from its own, seeds 1 and 3 end
+// 0.06 % above it (seed 2 0.95 %). One seed, to keep the sanitizer build's run short
 TEST(DefaultSolver, ChoosesTheClusterOrderOfAnOpenRouteOnManyTightClusters) {
   const SiteSet field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1500_40.csv");
-  double sum = 0;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    PlanRequest r = request("", Objective::Open);
-    r.options.seed = seed;
-    r.lower_bound = false;
-    sum += plan(field, r).length;
-  }
-  EXPECT_LE(sum / 3, 58524.9 * 1.01) << "mean of seeds 1-3";
+  PlanRequest r = request("", Objective::Open);
+  r.options.seed = 1;
+  r.lower_bound = false;
+  EXPECT_LE(plan(field, r).length, 58524.9 * 1.001);
 }
 
 TEST(QLearning, ReproducesTheStudyOnIty20) {
