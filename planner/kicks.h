@@ -30,6 +30,8 @@ double arrangement_delta(const Problem& problem, const ArrayTour& tour, const in
 
 // whether one of the edges cut after positions p is the tied edge
 bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4]);
+// whether positions p make a double bridge: four distinct cuts, none at the tied edge
+bool usable_cuts(const Problem& problem, const ArrayTour& tour, const int p[4]);
 
 // applies arrangement `a` with at most six journaled reversals
 void arrange(ArrayTour& tour, const int p[4], const Arrangement& a);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "planner/construction.h"
+
 namespace romie::planner {
 
 namespace {
@@ -114,13 +116,8 @@ bool assemble(const Problem& problem, const std::vector<std::vector<int>>& candi
   for (int v0 = 0; v0 < n; ++v0) {
     if (label[v0] >= 0) continue;
     const int id = static_cast<int>(members.size());
-    members.emplace_back();
-    for (int prev = -1, v = v0; label[v] < 0;) {
-      label[v] = id;
-      members[id].push_back(v);
-      const int next = l[v][0] != prev ? l[v][0] : l[v][1];
-      prev = v, v = next;
-    }
+    members.push_back(walk_links(l, v0));
+    for (int v : members[id]) label[v] = id;
   }
   std::vector<int> alive(members.size());
   for (size_t i = 0; i < alive.size(); ++i) alive[i] = static_cast<int>(i);
@@ -162,13 +159,7 @@ bool assemble(const Problem& problem, const std::vector<std::vector<int>>& candi
     alive.erase(smallest);
   }
 
-  child->clear();
-  child->reserve(n);
-  for (int prev = -1, v = a[0]; static_cast<int>(child->size()) < n;) {
-    child->push_back(v);
-    const int next = l[v][0] != prev ? l[v][0] : l[v][1];
-    prev = v, v = next;
-  }
+  *child = walk_links(l, a[0]);
   return true;
 }
 

@@ -66,7 +66,7 @@ void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt1993
     int p[4];
     for (int& x : p) x = static_cast<int>(rng() % static_cast<unsigned>(n));
     std::sort(p, p + 4);
-    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3] || cuts_tied_edge(problem, tour, p)) continue;
+    if (!usable_cuts(problem, tour, p)) continue;
     int cut[8];
     cut_ends(tour, p, cut);
     arrange(tour, p, kDoubleBridge);
@@ -87,6 +87,10 @@ bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4
   bool fixed = false;
   for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
   return fixed;
+}
+
+bool usable_cuts(const Problem& problem, const ArrayTour& tour, const int p[4]) {
+  return p[0] != p[1] && p[1] != p[2] && p[2] != p[3] && !cuts_tied_edge(problem, tour, p);
 }
 
 void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]) {

@@ -224,11 +224,10 @@ long default_kicks(const Problem& problem) {
   // alternate step's chains make each kick about 2x dearer; it was 13 per node before them);
   // growth slows past 2000 so that 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per
   // node, at least 1200, rising to 7.2 at 400: since the racing trials start apart, a quarter
-  // fewer kicks at 200 sites left 13
-  // fields of 50-200 sites (10 seeds each, both objectives) with no run above 0.1 %, as before
-  // (a uniform 250-site field, open, has 5-6 seeds of 10 above 0.1 % either way).
-  // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
-  // useful: they get two thirds
+  // fewer kicks at 200 sites left 13 fields of 50-200 sites (10 seeds each, both objectives)
+  // with no run above 0.1 %, as before (with six trials a uniform 250-site field, open, had 5
+  // seeds of 10 above 0.1 % with the old budget and 6 with this one). Open routes list the dummy everywhere, which makes each
+  // kick dearer again and each one more useful: they get two thirds
   const long n = problem.size();
   const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200) * 60 / 100;
   const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 5 * n));
@@ -271,7 +270,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
     } else {
       if (rng() & 1) spatial_cuts(tour, candidates, rng, p);
       else segment_cuts(n, rng, p);
-      if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3] || cuts_tied_edge(problem, tour, p)) continue;
+      if (!usable_cuts(problem, tour, p)) continue;
       delta = arrangement_delta(problem, tour, p, kDoubleBridge);
       cut_ends(tour, p, ends);
       arrange(tour, p, kDoubleBridge);
