@@ -2,12 +2,14 @@ include(GoogleTest)
 add_executable(romie_tests
   planner/array_tour_test.cc
   planner/edge_assembly_test.cc
+  planner/exploration_test.cc
   planner/held_karp_bound_test.cc
   planner/kicks_test.cc
   planner/lin_kernighan_test.cc
   planner/partition_crossover_test.cc
   planner/problem_test.cc
   planner/row_leaders_test.cc
+  planner/row_max_test.cc
   planner/sites_test.cc
   planner/solvers_test.cc
   planner/subtour_bound_test.cc

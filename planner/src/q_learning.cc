@@ -4,8 +4,10 @@
 #include <limits>
 #include <random>
 
+#include "planner/exploration.h"
 #include "planner/input_error.h"
 #include "planner/row_leaders.h"
+#include "planner/row_max.h"
 
 namespace romie::planner {
 namespace {
@@ -31,85 +33,58 @@ class Learner {
  public:
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)),
-        leaders_(tables, RowLeaders(n_)), sum_leaders_(tables > 1 ? n_ : 0), left_(n_), blocked_(n_, 0.0f) {
+        sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
+        blocked_(n_, 0.0f) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
-  // value of table t (or the sum of all tables when t < 0) for moving s -> a
-  double value(int t, int s, int a) const {
-    if (t >= 0) return q_[t][idx(s, a)];
-    double v = 0;
-    for (const auto& q : q_) v += q[idx(s, a)];
-    return v;
-  }
-  // row s of table t as the leaders read it
-  auto table_key(int t, int s) const {
-    return [this, t, s](int c) { return q_[t][idx(s, c)]; };
-  }
-  // best admissible action from s under table t (the sum of both tables when t < 0); ties go to
-  // the lowest index. Looked up among the row's leaders; the whole row is scanned only when
-  // every leader has been visited
-  int best_action(int t, int s) {
-    const bool sum = t < 0 && q_.size() > 1;
-    RowLeaders& lead = sum ? sum_leaders_ : leaders_[t < 0 ? 0 : t];
+  // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
+  const float* keys(int s) const { return &(sum_.empty() ? q_[0] : sum_)[idx(s, 0)]; }
+  // best admissible action from s; ties go to the lowest index. Looked up among the row's
+  // leaders; the whole row is scanned only when every leader has been visited
+  int best_action(int s) {
     const auto open = [this](int a) { return blocked_[a] == 0.0f; };
-    int a = lead.first(s, open);
-    if (a >= 0 || lead.complete(s)) return a;
-    if (2 * lead.count(s) < lead.capacity()) {  // thinned out by drops: refill, then look again
-      if (sum) lead.rebuild(s, [this, s](int c) { return sum_key(s, c); });
-      else lead.rebuild(s, table_key(t < 0 ? 0 : t, s));
-      a = lead.first(s, open);
+    int a = greedy_.first(s, open);
+    if (a >= 0 || greedy_.complete(s)) return a;
+    if (2 * greedy_.count(s) < greedy_.capacity()) {  // thinned out by drops: refill, then look again
+      greedy_.rebuild(s, [row = keys(s)](int c) { return row[c]; });
+      a = greedy_.first(s, open);
       if (a >= 0) return a;
     }
-    return scan_best_action(t, s);
+    return scan_best_action(s);
   }
-  float sum_key(int s, int c) const { return q_[0][idx(s, c)] + q_[1][idx(s, c)]; }
   // the same answer from a masked scan of the whole row, vectorised against a 0/-inf mask
-  int scan_best_action(int t, int s) const {
-    const float* mask = blocked_.data();
-    const float* ra = &q_[t >= 0 ? t : 0][idx(s, 0)];
-    const float* rb = t < 0 && q_.size() > 1 ? &q_[1][idx(s, 0)] : nullptr;
-    const float m = rb ? masked_max(ra, rb, mask) : masked_max(ra, nullptr, mask);
-    return first_equal(ra, rb, mask, m);
+  int scan_best_action(int s) const {
+    const float* row = keys(s);
+    return first_equal(row, blocked_.data(), masked_max(row, blocked_.data()));
   }
   // max over actions of the masked key; 16 running maxima so the vector max units do not wait on
   // one another (a single accumulator made this loop latency-bound, 80 % of the run time)
-  float masked_max(const float* ra, const float* rb, const float* mask) const {
+  float masked_max(const float* row, const float* mask) const {
     constexpr int kLanes = 16;
     constexpr float kLow = -std::numeric_limits<float>::infinity();
     float acc[kLanes];
     for (float& x : acc) x = kLow;
     int a = 0;
-    if (rb) {
-      for (; a + kLanes <= n_; a += kLanes)
+    for (; a + kLanes <= n_; a += kLanes)
 #pragma omp simd
-        for (int j = 0; j < kLanes; ++j) acc[j] = std::max(acc[j], ra[a + j] + rb[a + j] + mask[a + j]);
-    } else {
-      for (; a + kLanes <= n_; a += kLanes)
-#pragma omp simd
-        for (int j = 0; j < kLanes; ++j) acc[j] = std::max(acc[j], ra[a + j] + mask[a + j]);
-    }
+      for (int j = 0; j < kLanes; ++j) acc[j] = std::max(acc[j], row[a + j] + mask[a + j]);
     float m = kLow;
     for (float x : acc) m = std::max(m, x);
-    for (; a < n_; ++a) m = std::max(m, (rb ? ra[a] + rb[a] : ra[a]) + mask[a]);
+    for (; a < n_; ++a) m = std::max(m, row[a] + mask[a]);
     return m;
   }
   // the first action whose masked key equals m: blocks of 16 tested at once, then one scanned
-  int first_equal(const float* ra, const float* rb, const float* mask, float m) const {
+  int first_equal(const float* row, const float* mask, float m) const {
     constexpr int kBlock = 16;
     for (int lo = 0; lo < n_; lo += kBlock) {
       const int hi = std::min(n_, lo + kBlock);
       int hit = 0;
-      if (rb) {
 #pragma omp simd reduction(| : hit)
-        for (int a = lo; a < hi; ++a) hit |= (ra[a] + rb[a] + mask[a] == m);
-      } else {
-#pragma omp simd reduction(| : hit)
-        for (int a = lo; a < hi; ++a) hit |= (ra[a] + mask[a] == m);
-      }
+      for (int a = lo; a < hi; ++a) hit |= (row[a] + mask[a] == m);
       if (!hit) continue;
       for (int a = lo; a < hi; ++a)
-        if ((rb ? ra[a] + rb[a] : ra[a]) + mask[a] == m) return a;
+        if (row[a] + mask[a] == m) return a;
     }
     return -1;
   }
@@ -120,13 +95,12 @@ class Learner {
     if (end_ >= 0) blocked_[end_] = left_.items.size() == 1 && left_.has(end_) ? 0.0f : -std::numeric_limits<float>::infinity();
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
-  int row_argmax(int t, int s) {
-    return leaders_[t].top(s, table_key(t, s));
-  }
+  int row_argmax(int t, int s) { return row_max_[t].argmax(s, &q_[t][idx(s, 0)]); }
   void set(int t, int s, int a, float v) {
     q_[t][idx(s, a)] = v;
-    leaders_[t].changed(s, a, v);
-    if (q_.size() > 1) sum_leaders_.changed(s, a, sum_key(s, a));
+    row_max_[t].changed(s, a, v);
+    if (!sum_.empty()) sum_[idx(s, a)] = q_[0][idx(s, a)] + q_[1][idx(s, a)];
+    greedy_.changed(s, a, keys(s)[a]);
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -151,43 +125,45 @@ class Learner {
 
   // one training episode; returns its route length (in optimisation costs) and leaves the route in `route`
   template <class Rng>
-  double run_episode(Rng& rng, double& epsilon, const QLearningParams& prm, bool twin, std::vector<int>& route) {
+  double run_episode(Rng& rng, EpsilonGreedyCoin& coin, FairCoin& table_coin, const QLearningParams& prm, bool twin,
+                     std::vector<int>& route) {
     begin();
     int s = p_.start();
     route.assign(1, s);
     double total = 0;
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     while (!left_.items.empty()) {
-      const auto& acts = admissible();
       int a;
-      if (unit(rng) < epsilon) a = acts[rng() % acts.size()];
-      else a = best_action(twin ? -1 : 0, s);
+      if (coin.explore(rng)) {
+        const auto& acts = admissible();
+        a = acts[rng() % acts.size()];
+      } else {
+        a = best_action(s);
+      }
       const double r = reward(s, a);
       take(a);
       route.push_back(a);
       total += r;
       // bootstrap as Eq. 1 of the study writes it: the max over every action of the next state's
       // row (the mask applies to choosing actions, not to this max); none at the terminal
-      const int t = twin ? static_cast<int>(rng() & 1) : 0;
+      const int t = twin ? table_coin.flip(rng) : 0;
       double next = 0;
       if (!left_.items.empty()) {
         const int a_star = row_argmax(t, a);
-        next = value(twin ? 1 - t : 0, a, a_star);
+        next = q_[twin ? 1 - t : 0][idx(a, a_star)];
       }
       const float qa = q_[t][idx(s, a)];
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)));
-      if (epsilon > prm.epsilon_min) epsilon *= prm.epsilon_decay;
       s = a;
     }
     return -total;
   }
 
-  std::vector<int> greedy_route(bool twin) {
+  std::vector<int> greedy_route() {
     begin();
     std::vector<int> route{p_.start()};
     int s = p_.start();
     while (!left_.items.empty()) {
-      const int a = best_action(twin ? -1 : 0, s);
+      const int a = best_action(s);
       take(a);
       route.push_back(a);
       s = a;
@@ -201,8 +177,9 @@ class Learner {
   int n_;
   int end_ = -1;
   std::vector<std::vector<float>> q_;
-  std::vector<RowLeaders> leaders_;  // per table: every row's leading actions
-  RowLeaders sum_leaders_;           // double Q-learning: the leaders of the two tables' sum
+  std::vector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
+  RowLeaders greedy_;             // every row's leading actions under key()
+  std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
   mutable std::vector<int> scratch_;
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
@@ -215,7 +192,8 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   Learner learner(problem, twin ? 2 : 1);
   std::mt19937_64 rng(options.seed);
   const long episodes = options.effort > 0 ? options.effort : params.episodes > 0 ? params.episodes : default_episodes(problem.sites());
-  double epsilon = params.epsilon;
+  EpsilonGreedyCoin coin(params.epsilon, params.epsilon_decay, params.epsilon_min);
+  FairCoin table_coin;
   Deadline deadline(options.time_limit_s);
   // the answer is the shortest route the agent has driven: its training episodes and, at the end,
   // the greedy walk on what it learned (the table alone is not a Markov value: the state omits
@@ -225,10 +203,10 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   long e = 0;
   for (; e < episodes; ++e) {
     if ((e & 15) == 0 && deadline.passed()) break;
-    const double length = learner.run_episode(rng, epsilon, params, twin, route);
+    const double length = learner.run_episode(rng, coin, table_coin, params, twin, route);
     if (length < best_length) best_length = length, best = route;
   }
-  route = learner.greedy_route(twin);
+  route = learner.greedy_route();
   if (best.empty() || problem.route_cost(route) <= problem.route_cost(best)) best = route;
   return {problem.tour_from_order(best), false, e};
 }

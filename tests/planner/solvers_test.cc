@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/exact.h"
+#include "planner/exploration.h"
 #include "planner/input_error.h"
 #include "planner/plan.h"
 #include "planner/problem.h"
@@ -258,16 +259,18 @@ TEST(QLearning, ReproducesTheStudyOnIty20) {
   }
 }
 
-// The study's algorithm written plainly: the greedy choice is a scan of the whole row. The
-// solver looks its choice up among each row's leaders (row_leaders.h) instead; both must drive
-// the same routes, step for step (the same random draws in the same order)
+// The study's algorithm written plainly: the greedy choice is a scan of the whole row, and the
+// bootstrap's argmax another. The solver looks its choice up among each row's leaders
+// (row_leaders.h) and keeps every row's maximum (row_max.h) instead; both must drive the same
+// routes, step for step (the same random draws, exploration.h's, in the same order)
 std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, std::uint64_t seed) {
   const int n = p.sites();
   std::vector<std::vector<float>> q(twin ? 2 : 1, std::vector<float>(size_t(n) * n, 0.0f));
   auto key = [&](int s, int a) { return twin ? q[0][s * n + a] + q[1][s * n + a] : q[0][s * n + a]; };
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  double epsilon = 0.99, best_length = 1e300;
+  EpsilonGreedyCoin coin(0.99, 0.995, 0.01);
+  FairCoin table_coin;
+  double best_length = 1e300;
   std::vector<int> best, items, slot(n);
   auto greedy = [&](int s) {
     int a = -1;
@@ -293,12 +296,13 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
     double total = 0;
     int s = p.start();
     while (!items.empty()) {
-      const int a = unit(rng) < epsilon ? items[rng() % items.size()] : greedy(s);
-      const double r = -p.distance(s, a);
+      const int a = coin.explore(rng) ? items[rng() % items.size()] : greedy(s);
+      double r = -p.distance(s, a);
+      if (p.objective() == Objective::Closed && items.size() == 1) r -= p.distance(a, p.start());
       take(a);
       route.push_back(a);
       total += r;
-      const int t = twin ? static_cast<int>(rng() & 1) : 0;
+      const int t = twin ? table_coin.flip(rng) : 0;
       double next = 0;
       if (!items.empty()) {
         const float* row = &q[t][size_t(a) * n];
@@ -306,7 +310,6 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
       }
       float& qa = q[t][size_t(s) * n + a];
       qa = static_cast<float>(qa + 0.01 * (r + 0.95 * next - qa));
-      if (epsilon > 0.01) epsilon *= 0.995;
       s = a;
     }
     if (-total < best_length) best_length = -total, best = route;
@@ -321,16 +324,20 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
   return p.route_cost(route) <= p.route_cost(best) ? route : best;
 }
 
+// an open route from site 0, and a closed tour from site 70: from there the bootstrap's argmax is
+// not always column 0 (never taken, so always 0), and the kept row maxima must follow it
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
   const SiteSet sites = testing::random_planar(150, 5);
-  for (bool twin : {false, true}) {
-    PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", Objective::Open);
-    r.options.effort = 1500;
-    r.options.seed = 3;
-    r.lower_bound = false;
-    const Problem problem(sites, r.spec);
-    EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3)) << r.solver;
-  }
+  for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, std::pair{Objective::Closed, 70}})
+    for (bool twin : {false, true}) {
+      PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
+      r.spec.start = start;
+      r.options.effort = 1500;
+      r.options.seed = 3;
+      r.lower_bound = false;
+      const Problem problem(sites, r.spec);
+      EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3)) << r.solver << " from " << start;
+    }
 }
 
 TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {

@@ -1,0 +1,43 @@
+// The maximum of every row of an n x n table and its first column (ties to the lower column),
+// kept under changes of one entry at a time. A change that reaches the maximum updates it at
+// once; one that lowers the column holding it marks the row stale, and the next query rescans
+// the row. Q-learning's bootstrap asks for the argmax of a row whose maximum seldom moves: with
+// rewards of minus a distance and a zero start every entry stays <= 0, and a row's maximum is
+// the zero of an action not yet taken (or the diagonal's, never taken).
+#pragma once
+
+#include <vector>
+
+namespace romie::planner {
+
+class RowMax {
+ public:
+  // a table of n x n zeros
+  explicit RowMax(int n) : n_(n), col_(n, 0), max_(n, 0.0f), stale_(n, 0) {}
+
+  // first column of row s holding its maximum; `row` is the row's n entries
+  int argmax(int s, const float* row) {
+    if (stale_[s]) {
+      int c = 0;
+      for (int a = 1; a < n_; ++a)
+        if (row[a] > row[c]) c = a;
+      col_[s] = c, max_[s] = row[c], stale_[s] = 0;
+    }
+    return col_[s];
+  }
+
+  // entry (s, a) now holds v
+  void changed(int s, int a, float v) {
+    if (stale_[s]) return;
+    if (v > max_[s] || (v == max_[s] && a < col_[s])) col_[s] = a, max_[s] = v;
+    else if (a == col_[s] && v < max_[s]) stale_[s] = 1;
+  }
+
+ private:
+  int n_;
+  std::vector<int> col_;
+  std::vector<float> max_;
+  std::vector<char> stale_;
+};
+
+}  // namespace romie::planner
