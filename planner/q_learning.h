@@ -3,7 +3,8 @@
 // epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
 // step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
 // its final greedy walk included. The greedy choice is looked up among each row's leading
-// actions (row_leaders.h), which gives the whole-row scan's answer at a fraction of its cost.
+// actions (row_leaders.h), and the bootstrap's among kept row maxima (row_max.h), which give the
+// whole-row scans' answers at a fraction of their cost; exploration.h makes the random draws.
 #pragma once
 
 #include "planner/solver.h"

@@ -35,13 +35,6 @@ class RowLeaders {
     count_[s] = k_;
   }
 
-  // the row's first column: its maximum, ties to the lower column
-  template <class Key>
-  int top(int s, Key key) {
-    if (count_[s] == 0) rebuild(s, key);
-    return col_[idx(s, 0)];
-  }
-
   // the first listed column of row s that `accept` takes; -1 when the list has none, in which
   // case the answer, if any, lies beyond the list unless the list holds the whole row
   template <class Accept>

@@ -41,8 +41,7 @@ void run_history(int n, int capacity, unsigned seed) {
     lead.changed(s, a, table[s][a]);
     expect_prefix(lead, s, table[s]);
     if (lead.count(s) == 0) lead.rebuild(s, [&](int c) { return table[s][c]; });
-    const int top = lead.top(s, [&](int c) { return table[s][c]; });
-    ASSERT_EQ(top, ranked(table[s])[0]);
+    ASSERT_EQ(lead.column(s, 0), ranked(table[s])[0]);
   }
 }
 
