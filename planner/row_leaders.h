@@ -39,20 +39,29 @@ class RowLeaders {
   // case the answer, if any, lies beyond the list unless the list holds the whole row
   template <class Accept>
   int first(int s, Accept accept) const {
+    const int r = first_rank(s, accept);
+    return r < 0 ? -1 : col_[idx(s, r)];
+  }
+  // the same column's place in the list, -1 when none
+  template <class Accept>
+  int first_rank(int s, Accept accept) const {
     const int* c = &col_[idx(s, 0)];
     for (int r = 0, m = count_[s]; r < m; ++r)
-      if (accept(c[r])) return c[r];
+      if (accept(c[r])) return r;
     return -1;
   }
   bool complete(int s) const { return count_[s] == n_; }
 
-  // column a of row s now has key k (every other key unchanged)
-  void changed(int s, int a, float k) {
+  static constexpr int kUnknown = -2, kUnlisted = -1;
+  // column a of row s now has key k (every other key unchanged). `rank`: a's place in the list
+  // if the caller knows it (from first_rank), kUnlisted if it knows a is not listed
+  void changed(int s, int a, float k, int rank = kUnknown) {
     int* c = &col_[idx(s, 0)];
     float* v = &key_[idx(s, 0)];
     const int m = count_[s];
-    int p = 0;
-    while (p < m && c[p] != a) ++p;
+    int p = rank == kUnlisted ? m : rank;
+    if (rank == kUnknown)
+      for (p = 0; p < m && c[p] != a;) ++p;
     if (p == m) {  // unlisted: it joins only if it now comes before the last listed column
       if (m == 0 || !before(k, a, v[m - 1], c[m - 1])) return;
       int q = m == k_ ? m - 1 : m;  // a full list loses its last, which stays behind the list

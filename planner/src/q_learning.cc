@@ -42,16 +42,17 @@ class Learner {
   const float* keys(int s) const { return &(sum_.empty() ? q_[0] : sum_)[idx(s, 0)]; }
   // best admissible action from s; ties go to the lowest index. Looked up among the row's
   // leaders; the whole row is scanned only when every leader has been visited
+  // (its place in the row's list is left in chosen_rank_, for the update that follows)
   int best_action(int s) {
     const auto open = [this](int a) { return blocked_[a] == 0.0f; };
-    int a = greedy_.first(s, open);
-    if (a >= 0 || greedy_.complete(s)) return a;
-    if (2 * greedy_.count(s) < greedy_.capacity()) {  // thinned out by drops: refill, then look again
-      greedy_.rebuild(s, [row = keys(s)](int c) { return row[c]; });
-      a = greedy_.first(s, open);
-      if (a >= 0) return a;
+    int r = greedy_.first_rank(s, open);
+    if (r < 0 && !greedy_.complete(s) && 2 * greedy_.count(s) < greedy_.capacity()) {
+      greedy_.rebuild(s, [row = keys(s)](int c) { return row[c]; });  // thinned out by drops
+      r = greedy_.first_rank(s, open);
     }
-    return scan_best_action(s);
+    chosen_rank_ = r >= 0 ? r : RowLeaders::kUnlisted;  // no listed column is admissible
+    if (r >= 0) return greedy_.column(s, r);
+    return greedy_.complete(s) ? -1 : scan_best_action(s);
   }
   // the same answer from a masked scan of the whole row, vectorised against a 0/-inf mask
   int scan_best_action(int s) const {
@@ -96,11 +97,12 @@ class Learner {
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
   int row_argmax(int t, int s) { return row_max_[t].argmax(s, &q_[t][idx(s, 0)]); }
-  void set(int t, int s, int a, float v) {
+  // rank: a's place in row s's leader list, as best_action() left it, or RowLeaders::kUnknown
+  void set(int t, int s, int a, float v, int rank) {
     q_[t][idx(s, a)] = v;
     row_max_[t].changed(s, a, v);
     if (!sum_.empty()) sum_[idx(s, a)] = q_[0][idx(s, a)] + q_[1][idx(s, a)];
-    greedy_.changed(s, a, keys(s)[a]);
+    greedy_.changed(s, a, keys(s)[a], rank);
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -132,12 +134,13 @@ class Learner {
     route.assign(1, s);
     double total = 0;
     while (!left_.items.empty()) {
-      int a;
+      int a, rank = RowLeaders::kUnknown;
       if (coin.explore(rng)) {
         const auto& acts = admissible();
         a = acts[rng() % acts.size()];
       } else {
         a = best_action(s);
+        rank = chosen_rank_;
       }
       const double r = reward(s, a);
       take(a);
@@ -152,7 +155,7 @@ class Learner {
         next = q_[twin ? 1 - t : 0][idx(a, a_star)];
       }
       const float qa = q_[t][idx(s, a)];
-      set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)));
+      set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)), rank);
       s = a;
     }
     return -total;
@@ -178,7 +181,8 @@ class Learner {
   int end_ = -1;
   std::vector<std::vector<float>> q_;
   std::vector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
-  RowLeaders greedy_;             // every row's leading actions under key()
+  RowLeaders greedy_;             // every row's leading actions under keys()
+  int chosen_rank_ = RowLeaders::kUnknown;
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
   mutable std::vector<int> scratch_;

@@ -27,8 +27,9 @@ void expect_prefix(const RowLeaders& lead, int s, const std::vector<float>& row)
 }
 
 // a Q-learning-like history: keys start equal and mostly fall by small steps, sometimes rise,
-// and are rounded so that ties keep occurring
-void run_history(int n, int capacity, unsigned seed) {
+// and are rounded so that ties keep occurring. `tell_rank`: every change says where the column
+// stands in the list (or that it is not listed), as Q-learning's greedy steps do
+void run_history(int n, int capacity, unsigned seed, bool tell_rank = false) {
   RowLeaders lead(n, capacity);
   std::vector<std::vector<float>> table(2, std::vector<float>(n, 0.0f));
   std::mt19937 rng(seed);
@@ -38,7 +39,13 @@ void run_history(int n, int capacity, unsigned seed) {
   for (int k = 0; k < 4000; ++k) {
     const int s = row_of(rng), a = col_of(rng);
     table[s][a] = std::round(table[s][a] + step(rng));
-    lead.changed(s, a, table[s][a]);
+    int rank = RowLeaders::kUnknown;
+    if (tell_rank) {
+      rank = RowLeaders::kUnlisted;
+      for (int r = 0; r < lead.count(s); ++r)
+        if (lead.column(s, r) == a) rank = r;
+    }
+    lead.changed(s, a, table[s][a], rank);
     expect_prefix(lead, s, table[s]);
     if (lead.count(s) == 0) lead.rebuild(s, [&](int c) { return table[s][c]; });
     ASSERT_EQ(lead.column(s, 0), ranked(table[s])[0]);
@@ -50,6 +57,8 @@ TEST(RowLeaders, StayTheExactLeadersOfTheirRowUnderSmallChanges) {
   run_history(200, 64, 2);
   run_history(40, 64, 3);  // the list holds the whole row
   run_history(17, 16, 4);
+  run_history(200, 16, 5, true);
+  run_history(40, 64, 6, true);
 }
 
 TEST(RowLeaders, FirstAcceptedLeaderIsTheFirstAcceptedColumnOfTheRow) {
