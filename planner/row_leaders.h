@@ -35,14 +35,9 @@ class RowLeaders {
     count_[s] = k_;
   }
 
-  // the first listed column of row s that `accept` takes; -1 when the list has none, in which
-  // case the answer, if any, lies beyond the list unless the list holds the whole row
-  template <class Accept>
-  int first(int s, Accept accept) const {
-    const int r = first_rank(s, accept);
-    return r < 0 ? -1 : col_[idx(s, r)];
-  }
-  // the same column's place in the list, -1 when none
+  // the place in the list of row s's first listed column that `accept` takes (column() gives
+  // the column); -1 when the list has none, in which case the answer, if any, lies beyond the
+  // list unless the list holds the whole row
   template <class Accept>
   int first_rank(int s, Accept accept) const {
     const int* c = &col_[idx(s, 0)];

@@ -226,8 +226,9 @@ long default_kicks(const Problem& problem) {
   // node, at least 1200, rising to 7.2 at 400: since the racing trials start apart, a quarter
   // fewer kicks at 200 sites left 13 fields of 50-200 sites (10 seeds each, both objectives)
   // with no run above 0.1 %, as before (with six trials a uniform 250-site field, open, had 5
-  // seeds of 10 above 0.1 % with the old budget and 6 with this one). Open routes list the dummy everywhere, which makes each
-  // kick dearer again and each one more useful: they get two thirds
+  // seeds of 10 above 0.1 % with the old budget and 6 with this one). Open routes list the
+  // dummy everywhere, which makes each kick dearer again and each one more useful: they get two
+  // thirds
   const long n = problem.size();
   const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200) * 60 / 100;
   const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 5 * n));

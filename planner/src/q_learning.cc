@@ -41,16 +41,16 @@ class Learner {
   // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
   const float* keys(int s) const { return &(sum_.empty() ? q_[0] : sum_)[idx(s, 0)]; }
   // best admissible action from s; ties go to the lowest index. Looked up among the row's
-  // leaders; the whole row is scanned only when every leader has been visited
-  // (its place in the row's list is left in chosen_rank_, for the update that follows)
-  int best_action(int s) {
+  // leaders; the whole row is scanned only when every leader has been visited. `rank` gets its
+  // place in the row's list (RowLeaders::kUnlisted after a scan), for the update that follows
+  int best_action(int s, int* rank) {
     const auto open = [this](int a) { return blocked_[a] == 0.0f; };
     int r = greedy_.first_rank(s, open);
     if (r < 0 && !greedy_.complete(s) && 2 * greedy_.count(s) < greedy_.capacity()) {
       greedy_.rebuild(s, [row = keys(s)](int c) { return row[c]; });  // thinned out by drops
       r = greedy_.first_rank(s, open);
     }
-    chosen_rank_ = r >= 0 ? r : RowLeaders::kUnlisted;  // no listed column is admissible
+    *rank = r >= 0 ? r : RowLeaders::kUnlisted;  // no listed column is admissible
     if (r >= 0) return greedy_.column(s, r);
     return greedy_.complete(s) ? -1 : scan_best_action(s);
   }
@@ -97,7 +97,7 @@ class Learner {
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
   int row_argmax(int t, int s) { return row_max_[t].argmax(s, &q_[t][idx(s, 0)]); }
-  // rank: a's place in row s's leader list, as best_action() left it, or RowLeaders::kUnknown
+  // rank: a's place in row s's leader list, as best_action() gave it, or RowLeaders::kUnknown
   void set(int t, int s, int a, float v, int rank) {
     q_[t][idx(s, a)] = v;
     row_max_[t].changed(s, a, v);
@@ -139,8 +139,7 @@ class Learner {
         const auto& acts = admissible();
         a = acts[rng() % acts.size()];
       } else {
-        a = best_action(s);
-        rank = chosen_rank_;
+        a = best_action(s, &rank);
       }
       const double r = reward(s, a);
       take(a);
@@ -166,7 +165,8 @@ class Learner {
     std::vector<int> route{p_.start()};
     int s = p_.start();
     while (!left_.items.empty()) {
-      const int a = best_action(s);
+      int rank;
+      const int a = best_action(s, &rank);
       take(a);
       route.push_back(a);
       s = a;
@@ -182,7 +182,6 @@ class Learner {
   std::vector<std::vector<float>> q_;
   std::vector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
   RowLeaders greedy_;             // every row's leading actions under keys()
-  int chosen_rank_ = RowLeaders::kUnknown;
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
   mutable std::vector<int> scratch_;

@@ -73,7 +73,8 @@ TEST(RowLeaders, FirstAcceptedLeaderIsTheFirstAcceptedColumnOfTheRow) {
   // close the ranked columns one by one: the leaders answer while an open one is listed, then
   // report that the answer lies beyond them
   for (int r = 0; r < n; ++r) {
-    const int got = lead.first(0, [&](int c) { return open[c] != 0; });
+    const int rank = lead.first_rank(0, [&](int c) { return open[c] != 0; });
+    const int got = rank < 0 ? -1 : lead.column(0, rank);
     if (r < lead.count(0)) {
       EXPECT_EQ(got, order[r]);
     } else {
