@@ -57,6 +57,9 @@ struct IteratedLkOptions {
   std::uint64_t seed = 1;
   // a proven lower bound on the tour cost: kicking stops once the tour meets it (it is optimal)
   double lower_bound = -std::numeric_limits<double>::infinity();
+  // kicking also stops once the tour is within this much of lower_bound: proven that close to
+  // the optimum, more kicks can gain at most that much
+  double tolerance = 0;
 };
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some

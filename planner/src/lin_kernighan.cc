@@ -220,17 +220,21 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // 7.2 per node from 400 nodes is about 1.85 s at 1000 here with eight racing trials (the
-  // alternate step's chains make each kick about 2x dearer; it was 13 per node before them);
-  // growth slows past 2000 so that 10 000 sites stay well inside 30 s. Up to 200 nodes 6 per
-  // node, at least 1200, rising to 7.2 at 400: since the racing trials start apart, a quarter
-  // fewer kicks at 200 sites left 13 fields of 50-200 sites (10 seeds each, both objectives)
-  // with no run above 0.1 %, as before (with six trials a uniform 250-site field, open, had 5
-  // seeds of 10 above 0.1 % with the old budget and 6 with this one). Open routes list the
-  // dummy everywhere, which makes each kick dearer again and each one more useful: they get two
-  // thirds
+  // Per node: 6 up to 200 nodes (at least 1200), which keeps ity_200 near 0.2 s; 7.2 from 1000,
+  // about 1.85 s on ity_1000 with eight racing trials (the alternate step's chains make each
+  // kick about 2x dearer); growth slows past 2000 so that 10 000 sites stay well inside 30 s.
+  // Between them no time target binds, and uniform fields of 400-500 sites still ended in
+  // different local optima by seed: 10.8 per node from 350 to 500 nodes, falling to 7.2 at 1000
+  // (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800 sites: runs
+  // above 0.1 % 12 -> 6 (u400 closed 2 -> 0, u500 closed 2 -> 0), ity_500 (seeds 1-20) 1 -> 0.
+  // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
+  // useful: they get two thirds
   const long n = problem.size();
-  const long per_node_x100 = 600 + std::clamp<long>(n - 200, 0, 200) * 60 / 100;
+  long per_node_x100 = 720;
+  if (n <= 200) per_node_x100 = 600;
+  else if (n <= 350) per_node_x100 = 600 + (n - 200) * 480 / 150;
+  else if (n <= 500) per_node_x100 = 1080;
+  else if (n <= 1000) per_node_x100 = 1080 - (n - 500) * 360 / 500;
   const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 5 * n));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
@@ -246,12 +250,11 @@ constexpr int kRaceTrials = 8;
 constexpr int kRaceParts = 12;  // each trial gets one part of the budget and of the time limit
 constexpr int kScatterNodesPerBridge = 25;
 
-// kicks from `tour` until `budget` kicks or the deadline; returns the kicks made
+// kicks from `tour` until `budget` kicks, the deadline, or a tour cost of `stop_at` or less;
+// returns the kicks made
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
-                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double lower_bound) {
-  // the tour's cost, kept up to date kick by kick, against the bound that proves it optimal
-  double cost = problem.tour_cost(tour.nodes());
-  const double proven = meets_bound_below(lower_bound);
+                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double stop_at) {
+  double cost = problem.tour_cost(tour.nodes());  // kept up to date kick by kick
   const int n = problem.size();
   std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
@@ -259,7 +262,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 30-50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
   long k = 0;
-  for (; k < budget && cost > proven; ++k) {
+  for (; k < budget && cost > stop_at; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
     // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
     // long edges (kicks.h)
@@ -349,9 +352,11 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     return tour.nodes();
   }
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
+  // the tour cost at which the search stops: optimal, or within the tolerance of the bound
+  const double proven = meets_bound_below(options.lower_bound) + options.tolerance;
   if (n > kRaceMaxNodes) {
     const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
-                              options.lower_bound);
+                              proven);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
@@ -362,7 +367,6 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   // the budget each -> six of a tenth: ity_500 closed 4 -> 0, open 6 -> 0, ity_1000 closed
   // 4 -> 3, c1200_5 closed 6 -> 5; u2k closed is 0.05-0.16 % worse, but c1500_40 closed needs
   // it). At 10 000 sites splitting the budget made tours 0.04 % longer: one trial there
-  const double proven = meets_bound_below(options.lower_bound);
   const long share = std::max<long>(1, budget / kRaceParts);
   const Deadline whole(options.time_limit_s);
   long k = 0;
@@ -388,11 +392,11 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     }
     // trial seeds step by splitmix64's increment, so the streams differ
     k += kick_until(problem, candidates, lk, trial, trial_seed, share,
-                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), options.lower_bound);
+                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), proven);
     const double cost = problem.tour_cost(trial.nodes());
     trials.push_back(trial.nodes());
     if (cost < best_cost - 1e-7) best_cost = cost, shortest = trials.size() - 1;
-    if (cost <= proven) break;  // optimal: no other trial can do better
+    if (cost <= proven) break;  // (near-)optimal: no other trial can do better by more
   }
   std::vector<int> best = trials[shortest];
   if (best_cost > proven) {
@@ -409,7 +413,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     }
     ArrayTour winner(best);
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
-                    std::max<long>(0, budget - k), whole, options.lower_bound);
+                    std::max<long>(0, budget - k), whole, proven);
     // and once more at the end, for the parts the winner's own kicks never improved
     best = with_better_parts(problem, candidates, lk, winner.nodes(), trials, options.seed + 1);
   }

@@ -15,6 +15,10 @@ namespace {
 // above this gap between LK's first local optimum and the ascent's bound the ascent has stalled
 // (measured: 0.5-2.8 % on uniform fields and the Ity sets, 3.9-30 % on clustered ones and corridors)
 constexpr double kStalledAscentGap = 0.04;
+// the search stops once its tour is proven within this share of the optimum (CPLEX's default
+// relative MIP gap): a 400-site corridor, whose subtour LP bound is 0.005 % below the tour LK
+// finds, took 7.4 s on kicks that could not gain more than that
+constexpr double kProvenGapTolerance = 1e-4;
 
 // wraps a construction that needs only the problem
 template <class F>
@@ -76,6 +80,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // from the greedy tour in both cases, as measured: the local optimum's array would seed other
   // kicks, and the wider lists lead LK to other local optima. The test above costs one LK pass,
   // about 1 % of the run
+  lk.tolerance = kProvenGapTolerance * std::max(0.0, lk.lower_bound + tied);
   const auto tour = iterated_lin_kernighan(p, *lists, start, lk, &kicks);
   return {tour, p.tour_cost(tour) <= meets_bound_below(lk.lower_bound), kicks};
 }

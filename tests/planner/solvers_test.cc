@@ -8,6 +8,7 @@
 #include "planner/exact.h"
 #include "planner/exploration.h"
 #include "planner/input_error.h"
+#include "planner/lin_kernighan.h"
 #include "planner/plan.h"
 #include "planner/problem.h"
 #include "planner/sites.h"
@@ -361,6 +362,17 @@ TEST(DefaultSolver, ProvesCorridorRoutesOptimal) {
     EXPECT_TRUE(c.proven_optimal) << "seed " << seed << ": " << c.length << " against " << *c.lower_bound;
     EXPECT_LE(o.length, *o.lower_bound * 1.0005) << "seed " << seed;
   }
+}
+
+// on this corridor the subtour LP bound ends 0.009 % below the tour: the search stops there
+// (kProvenGapTolerance, registry.cc) instead of spending the whole kick budget
+TEST(DefaultSolver, StopsOnceProvenWithinTheGapTolerance) {
+  const SiteSet sites = testing::corridor(400, 4000.0, 60.0, 8);
+  const PlanRequest r = request("", Objective::Closed);
+  const PlanResult c = plan(sites, r);
+  EXPECT_FALSE(c.proven_optimal);
+  EXPECT_LE(c.length, *c.lower_bound * (1 + 1e-4));
+  EXPECT_LT(c.iterations, default_kicks(Problem(sites, r.spec)) / 10);
 }
 
 }  // namespace
