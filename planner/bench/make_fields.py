@@ -13,6 +13,10 @@ a 5 km square, each from its own random.Random(seed)): the two fields of data/fi
 planner tests use; c700 (20 clusters, sigma 100 m, centres uniform in a 10 km square,
 random.Random(5)); c1500_40 (40 clusters, sigma 30 m, 8 km square, random.Random(31)) and
 c1200_5 (5 wide clusters, sigma 200 m, 6 km square, random.Random(32)).
+
+The ninth session's fields (ninth_session_fields): uniform u150/u250/u400/v300/v450/v600,
+clustered c200/c300/k350/k800, grids g225 and h500, corridors corr250 (3 km x 40 m) and w400
+(4 km x 60 m), ring300.
 """
 import math
 import os
@@ -53,6 +57,33 @@ def main():
         r = random.Random(seed)
         centres = [(r.uniform(0, side), r.uniform(0, side)) for _ in range(k)]
         write(out, name, [(c[0] + r.gauss(0, sigma), c[1] + r.gauss(0, sigma)) for c in (r.choice(centres) for _ in range(n))])
+    ninth_session_fields(out)
+
+
+def ninth_session_fields(out):
+    """The fields of the ninth session's kick-budget and gap-tolerance checks (two seeded streams)."""
+    r = random.Random(77)
+    write(out, "u250", [(r.uniform(0, 3000), r.uniform(0, 3000)) for _ in range(250)])
+    write(out, "u150", [(r.uniform(0, 2000), r.uniform(0, 2000)) for _ in range(150)])
+    centres = [(r.uniform(0, 4000), r.uniform(0, 4000)) for _ in range(8)]
+    write(out, "c200", [(c[0] + r.gauss(0, 80), c[1] + r.gauss(0, 80)) for c in (r.choice(centres) for _ in range(200))])
+    write(out, "g225", [(10 * i + r.uniform(-0.5, 0.5), 10 * j + r.uniform(-0.5, 0.5)) for i in range(15) for j in range(15)])
+    write(out, "ring300", [(1000 * math.cos(t) + r.uniform(-5, 5), 1000 * math.sin(t) + r.uniform(-5, 5))
+                           for t in (r.uniform(0, 2 * math.pi) for _ in range(300))])
+    write(out, "corr250", [(r.uniform(0, 3000), r.uniform(0, 40)) for _ in range(250)])
+    centres = [(r.uniform(0, 6000), r.uniform(0, 6000)) for _ in range(25)]
+    write(out, "c300", [(c[0] + r.gauss(0, 40), c[1] + r.gauss(0, 40)) for c in (r.choice(centres) for _ in range(300))])
+    write(out, "u400", [(r.uniform(0, 3000), r.uniform(0, 3000)) for _ in range(400)])
+    r = random.Random(2027)
+    write(out, "v300", [(r.uniform(0, 3000), r.uniform(0, 3000)) for _ in range(300)])
+    write(out, "v450", [(r.uniform(0, 4000), r.uniform(0, 4000)) for _ in range(450)])
+    write(out, "v600", [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(600)])
+    centres = [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(15)]
+    write(out, "k350", [(c[0] + r.gauss(0, 70), c[1] + r.gauss(0, 70)) for c in (r.choice(centres) for _ in range(350))])
+    write(out, "h500", [(10 * i + r.uniform(-1, 1), 10 * j + r.uniform(-1, 1)) for i in range(20) for j in range(25)])
+    write(out, "w400", [(r.uniform(0, 4000), r.uniform(0, 60)) for _ in range(400)])
+    centres = [(r.uniform(0, 8000), r.uniform(0, 8000)) for _ in range(6)]
+    write(out, "k800", [(c[0] + r.gauss(0, 250), c[1] + r.gauss(0, 250)) for c in (r.choice(centres) for _ in range(800))])
 
 
 if __name__ == "__main__":
