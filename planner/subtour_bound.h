@@ -23,7 +23,9 @@
 namespace romie::planner {
 
 struct SubtourBoundOptions {
-  int max_rounds = 150;  // separation and pricing rounds; ity_1000 needs about 60
+  // separation and pricing rounds: ity_1000 needs about 60, open routes on corridors 100-190
+  // from a greedy tour (500 sites, 5 km x 50 m: 2 of 60 draws more than 150)
+  int max_rounds = 300;
   bool blossoms = true;  // also 2-matching (blossom) inequalities, Padberg & Hong's heuristic
   // tailing off: stop adding cuts once the programme's value rose by less than tail_gain
   // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve

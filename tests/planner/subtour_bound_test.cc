@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "planner/construction.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "test_sites.h"
@@ -151,6 +152,19 @@ TEST(SubtourBound, PlanReportsItsMethod) {
   EXPECT_TRUE(out.bound_method == "subtour_lp" || out.bound_method == "proven_by_solver") << out.bound_method;
   r.lower_bound = false;
   EXPECT_TRUE(plan(sites, r).bound_method.empty());
+}
+
+// open routes along a corridor: from the greedy tour the default solver hands it, this one takes
+// 187 rounds to converge (2 of 60 such corridors took more than 150, the cap until 2026-12-16,
+// and the bound then stopped 0.2 % short)
+TEST(SubtourBound, ConvergesOnAnOpenCorridor) {
+  const SiteSet sites = testing::corridor(500, 5000.0, 50.0, 43);
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  const Problem p(sites, spec);
+  SolveContext c(p);
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), global_cheapest_arc(p, c));
+  EXPECT_TRUE(lp.converged) << lp.rounds << " rounds";
 }
 
 }  // namespace
