@@ -222,9 +222,10 @@ double meets_bound_below(double bound) {
 long default_kicks(const Problem& problem) {
   // Per node: 6 up to 200 nodes (at least 1200), which keeps ity_200 near 0.2 s; 7.2 from 1000,
   // about 1.85 s on ity_1000 with eight racing trials (the alternate step's chains make each
-  // kick about 2x dearer); growth slows past 2000 so that 10 000 sites stay inside 30 s on this
-  // machine's slow phases too (6000 + 5 n took 23-31 s on one uniform open field; 6000 + 4 n is
-  // 18 % fewer kicks there, for 0.005 % longer tours closed, 0.002 % open).
+  // kick about 2x dearer); past about 1900 nodes growth slows to 4 per node, so that 10 000
+  // sites stay inside 30 s in this machine's slow phases too (6000 + 5 n took 23-31 s on one
+  // uniform open field; 6000 + 4 n is 18 % fewer kicks there, for 0.005 % longer tours closed,
+  // 0.002 % open).
   // Between them no time target binds, and uniform fields of 400-500 sites still ended in
   // different local optima by seed: 10.8 per node from 350 to 500 nodes, falling to 7.2 at 1000
   // (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800 sites: runs
