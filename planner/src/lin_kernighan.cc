@@ -356,10 +356,10 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   }
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   // the tour cost at which the search stops: optimal, or within the tolerance of the bound
-  const double proven = meets_bound_below(options.lower_bound) + options.tolerance;
+  const double stop_at = meets_bound_below(options.lower_bound) + options.tolerance;
   if (n > kRaceMaxNodes) {
     const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
-                              proven);
+                              stop_at);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
@@ -395,14 +395,14 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     }
     // trial seeds step by splitmix64's increment, so the streams differ
     k += kick_until(problem, candidates, lk, trial, trial_seed, share,
-                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), proven);
+                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), stop_at);
     const double cost = problem.tour_cost(trial.nodes());
     trials.push_back(trial.nodes());
     if (cost < best_cost - 1e-7) best_cost = cost, shortest = trials.size() - 1;
-    if (cost <= proven) break;  // (near-)optimal: no other trial can do better by more
+    if (cost <= stop_at) break;  // (near-)optimal: no other trial can do better by more
   }
   std::vector<int> best = trials[shortest];
-  if (best_cost > proven) {
+  if (best_cost > stop_at) {
     // every trial takes the others' better parts, the shortest first, and the shortest child goes
     // on (seeds 1-20, from the shortest trial's child only -> from every trial's: ity_1000 open
     // 0.104 -> 0.094 % mean, 9 -> 6 runs above 0.1 %; c1200_5 closed 0.313 -> 0.283 %)
@@ -416,7 +416,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     }
     ArrayTour winner(best);
     k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
-                    std::max<long>(0, budget - k), whole, proven);
+                    std::max<long>(0, budget - k), whole, stop_at);
     // and once more at the end, for the parts the winner's own kicks never improved
     best = with_better_parts(problem, candidates, lk, winner.nodes(), trials, options.seed + 1);
   }
