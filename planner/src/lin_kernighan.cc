@@ -220,25 +220,29 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // Per node: 6 up to 200 nodes (at least 1200), which keeps ity_200 near 0.2 s; 7.2 from 1000,
+  // Per node: 4.5 up to 200 nodes (at least 900). There the 0.2 s target for ity_200 binds, and
+  // slow phases of this machine take 1.45x as long; 6 per node (at least 1200) met it only in
+  // quiet ones. Seeds 1-10, both objectives, 8 fields of 100-250 nodes: no run above 0.1 % at
+  // 6, 4.5 or even 3 per node; the sum of mean gaps 0.058 -> 0.083 -> 0.097 %. 7.2 from 1000,
   // about 1.85 s on ity_1000 with eight racing trials (the alternate step's chains make each
   // kick about 2x dearer); past about 1900 nodes growth slows to 4 per node, so that 10 000
   // sites stay inside 30 s in this machine's slow phases too (6000 + 5 n took 23-31 s on one
   // uniform open field; 6000 + 4 n is 18 % fewer kicks there, for 0.005 % longer tours closed,
   // 0.002 % open).
   // Between them no time target binds, and uniform fields of 400-500 sites still ended in
-  // different local optima by seed: 10.8 per node from 350 to 500 nodes, falling to 7.2 at 1000
-  // (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800 sites: runs
-  // above 0.1 % 12 -> 6 (u400 closed 2 -> 0, u500 closed 2 -> 0), ity_500 (seeds 1-20) 1 -> 0.
+  // different local optima by seed: rising to 10.8 per node at 350, 10.8 up to 500, falling to
+  // 7.2 at 1000 (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800
+  // sites: runs above 0.1 % 12 -> 6 (u400 closed 2 -> 0, u500 closed 2 -> 0), ity_500 (seeds
+  // 1-20) 1 -> 0.
   // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
   // useful: they get two thirds
   const long n = problem.size();
   long per_node_x100 = 720;
-  if (n <= 200) per_node_x100 = 600;
-  else if (n <= 350) per_node_x100 = 600 + (n - 200) * 480 / 150;
+  if (n <= 200) per_node_x100 = 450;
+  else if (n <= 350) per_node_x100 = 450 + (n - 200) * 630 / 150;
   else if (n <= 500) per_node_x100 = 1080;
   else if (n <= 1000) per_node_x100 = 1080 - (n - 500) * 360 / 500;
-  const long kicks = std::max<long>(1200, std::min<long>(per_node_x100 * n / 100, 6000 + 4 * n));
+  const long kicks = std::max<long>(900, std::min<long>(per_node_x100 * n / 100, 6000 + 4 * n));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 
