@@ -39,21 +39,49 @@ std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& conte
   auto can_link = [&](int a, int b) {
     return a != dummy && b != dummy && degree[a] < 2 && degree[b] < 2 && sets.find(a) != sets.find(b);
   };
-  // candidate arcs: every pair for small fields, the 10 nearest otherwise
+  // arcs in increasing (length, i, j) order, each taken when it can be
   std::vector<std::pair<double, std::pair<int, int>>> arcs;
+  auto take_in_order = [&] {
+    std::sort(arcs.begin(), arcs.end());
+    for (const auto& [c, e] : arcs)
+      if (can_link(e.first, e.second)) link(e.first, e.second);
+    arcs.clear();
+  };
   if (sites <= 1500) {
+    // every pair, in two passes that take the same arcs as one sorted pass: the pairs no longer
+    // than r, then the longer ones among the sites still short of two links (an arc at a site
+    // with two links is never taken, wherever it comes). Sorting all n^2 / 2 pairs was 7 % of
+    // the default solver's time on ity_1000
+    std::vector<double> nearest(sites, std::numeric_limits<double>::infinity());
     for (int i = 0; i < sites; ++i)
-      for (int j = i + 1; j < sites; ++j) arcs.push_back({problem.distance(i, j), {i, j}});
+      for (int j = i + 1; j < sites; ++j) {
+        const double d = problem.distance(i, j);
+        nearest[i] = std::min(nearest[i], d), nearest[j] = std::min(nearest[j], d);
+      }
+    // 2.5x the median nearest-site distance: about 4 sites per disc on a uniform field
+    std::nth_element(nearest.begin(), nearest.begin() + sites / 2, nearest.end());
+    const double r = 2.5 * nearest[sites / 2];
+    for (int i = 0; i < sites; ++i)
+      for (int j = i + 1; j < sites; ++j)
+        if (const double d = problem.distance(i, j); d <= r) arcs.push_back({d, {i, j}});
+    take_in_order();
+    std::vector<int> short_of_two;
+    for (int v = 0; v < sites; ++v)
+      if (degree[v] < 2) short_of_two.push_back(v);
+    for (size_t x = 0; x < short_of_two.size(); ++x)
+      for (size_t y = x + 1; y < short_of_two.size(); ++y) {
+        const int i = short_of_two[x], j = short_of_two[y];
+        if (const double d = problem.distance(i, j); d > r) arcs.push_back({d, {i, j}});
+      }
+    take_in_order();
   } else {
     const auto& near = context.nearest();
     for (int i = 0; i < sites; ++i)
       for (int j : near[i])
         if (i < j || std::find(near[j].begin(), near[j].end(), i) == near[j].end())
           arcs.push_back({problem.distance(i, j), {std::min(i, j), std::max(i, j)}});
+    take_in_order();
   }
-  std::sort(arcs.begin(), arcs.end());
-  for (const auto& [c, e] : arcs)
-    if (can_link(e.first, e.second)) link(e.first, e.second);
   // join what is left: repeatedly the cheapest pair of fragment ends (all pairs of ends)
   for (;;) {
     std::vector<int> loose;

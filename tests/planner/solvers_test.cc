@@ -1,10 +1,12 @@
 // Behaviour of every registered solver, checked against Held-Karp (EXACT) on small instances.
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "planner/construction.h"
 #include "planner/exact.h"
 #include "planner/exploration.h"
 #include "planner/input_error.h"
@@ -142,6 +144,64 @@ TEST(Christofides, StaysWithinHalfAgainTheOptimum) {
     const SiteSet sites = testing::random_planar(18, seed);
     const double opt = plan(sites, request("EXACT", Objective::Closed)).length;
     EXPECT_LE(plan(sites, request("CHRISTOFIDES", Objective::Closed)).length, 1.5 * opt);
+  }
+}
+
+// greedy edge as its definition reads: every pair of sites in one sorted pass, each arc taken
+// unless it gives a site a third link or closes a cycle early
+std::vector<int> greedy_edge_one_pass(const Problem& p) {
+  const int n = p.size(), sites = p.sites();
+  std::vector<std::array<int, 2>> links(n, {-1, -1});
+  std::vector<int> degree(n, 0), part(n);
+  std::iota(part.begin(), part.end(), 0);
+  auto root = [&](int v) {
+    while (part[v] != v) v = part[v];
+    return v;
+  };
+  auto link = [&](int a, int b) {
+    links[a][degree[a]++] = b, links[b][degree[b]++] = a;
+    part[root(a)] = root(b);
+  };
+  if (p.fixed_a() >= 0) link(p.fixed_a(), p.fixed_b());
+  std::vector<std::pair<double, std::pair<int, int>>> arcs;
+  for (int i = 0; i < sites; ++i)
+    for (int j = i + 1; j < sites; ++j) arcs.push_back({p.distance(i, j), {i, j}});
+  std::sort(arcs.begin(), arcs.end());
+  for (const auto& [d, e] : arcs)
+    if (degree[e.first] < 2 && degree[e.second] < 2 && root(e.first) != root(e.second)) link(e.first, e.second);
+  std::vector<int> ends;
+  for (int v = 0; v < n; ++v)
+    if (degree[v] < 2) ends.push_back(v);
+  if (ends.size() == 2) link(ends[0], ends[1]);
+  return walk_links(links, p.start());
+}
+
+// the solver sorts only the short pairs, then the long ones among the sites still short of two
+// links: the same tour, on fields where many sites are left for the second pass (clusters with
+// outliers, a ring, a corridor) and where few are
+TEST(GreedyEdge, TakesTheArcsOfOneSortedPassOverEveryPair) {
+  SiteSet clusters = testing::random_planar(0, 1);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> spread(0.0, 20.0);
+  std::uniform_real_distribution<double> far(0.0, 20000.0);
+  for (int i = 0; i < 300; ++i) {
+    const bool outlier = i % 10 == 0;
+    const double cx = (i % 7) * 3000.0, cy = (i % 3) * 3000.0;
+    clusters.a.push_back(outlier ? far(rng) : cx + spread(rng));
+    clusters.b.push_back(outlier ? far(rng) : cy + spread(rng));
+    clusters.line.push_back(i + 2);
+  }
+  for (const SiteSet& sites : {clusters, testing::random_planar(400, 3), testing::circle(150),
+                               testing::corridor(250, 3000.0, 30.0, 7)}) {
+    for (const Case& c : {Case{Objective::Closed, 0, -1}, Case{Objective::Open, 4, -1}, Case{Objective::Path, 1, 9}}) {
+      ProblemSpec spec;
+      spec.objective = c.objective;
+      spec.start = c.start;
+      spec.end = c.end;
+      const Problem p(sites, spec);
+      SolveContext context(p);
+      EXPECT_EQ(global_cheapest_arc(p, context), greedy_edge_one_pass(p)) << sites.source;
+    }
   }
 }
 
