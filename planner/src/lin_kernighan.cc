@@ -225,10 +225,11 @@ long default_kicks(const Problem& problem) {
   // quiet ones. Seeds 1-10, both objectives, 8 fields of 100-250 nodes: no run above 0.1 % at
   // 6, 4.5 or even 3 per node; the sum of mean gaps 0.058 -> 0.083 -> 0.097 %. 7.2 from 1000,
   // about 1.85 s on ity_1000 with eight racing trials (the alternate step's chains make each
-  // kick about 2x dearer); past about 1900 nodes growth slows to 4 per node, so that 10 000
-  // sites stay inside 30 s in this machine's slow phases too (6000 + 5 n took 23-31 s on one
-  // uniform open field; 6000 + 4 n is 18 % fewer kicks there, for 0.005 % longer tours closed,
-  // 0.002 % open).
+  // kick about 2x dearer); past about 1900 nodes growth slows to 4 per node, and past 2000 to 3,
+  // so that 10 000 sites stay inside 30 s in this machine's slow phases too. There 6000 + 5 n
+  // took 23-31 s open and 6000 + 4 n 19.8-29.8 s; 38 000 kicks instead of 46 000 (14 000 +
+  // 3 (n - 2000)) take 17.8 s where 46 000 took 19.8 s, for tours 0.012 % longer closed and
+  // 0.014 % open (3.3x the kicks made them only 0.010 % shorter).
   // Between them no time target binds, and uniform fields of 400-500 sites still ended in
   // different local optima by seed: rising to 10.8 per node at 350, 10.8 up to 500, falling to
   // 7.2 at 1000 (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800
@@ -242,7 +243,8 @@ long default_kicks(const Problem& problem) {
   else if (n <= 350) per_node_x100 = 450 + (n - 200) * 630 / 150;
   else if (n <= 500) per_node_x100 = 1080;
   else if (n <= 1000) per_node_x100 = 1080 - (n - 500) * 360 / 500;
-  const long kicks = std::max<long>(900, std::min<long>(per_node_x100 * n / 100, 6000 + 4 * n));
+  const long cap = n <= 2000 ? 6000 + 4 * n : 14000 + 3 * (n - 2000);
+  const long kicks = std::max<long>(900, std::min<long>(per_node_x100 * n / 100, cap));
   return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
 }
 
