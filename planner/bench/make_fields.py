@@ -16,7 +16,9 @@ c1200_5 (5 wide clusters, sigma 200 m, 6 km square, random.Random(32)).
 
 The ninth session's fields (ninth_session_fields): uniform u150/u250/u400/v300/v450/v600,
 clustered c200/c300/k350/k800, grids g225 and h500, corridors corr250 (3 km x 40 m) and w400
-(4 km x 60 m), ring300.
+(4 km x 60 m), ring300. The tenth session's (tenth_session_fields): corr10k (10 000 sites in a
+50 km x 200 m strip), g10k (100 x 100 grid at 100 m, 1 m jitter), c5k (40 clusters of 125,
+sigma 300 m, centres in a 20 km square).
 """
 import math
 import os
@@ -58,6 +60,7 @@ def main():
         centres = [(r.uniform(0, side), r.uniform(0, side)) for _ in range(k)]
         write(out, name, [(c[0] + r.gauss(0, sigma), c[1] + r.gauss(0, sigma)) for c in (r.choice(centres) for _ in range(n))])
     ninth_session_fields(out)
+    tenth_session_fields(out)
 
 
 def ninth_session_fields(out):
@@ -84,6 +87,21 @@ def ninth_session_fields(out):
     write(out, "w400", [(r.uniform(0, 4000), r.uniform(0, 60)) for _ in range(400)])
     centres = [(r.uniform(0, 8000), r.uniform(0, 8000)) for _ in range(6)]
     write(out, "k800", [(c[0] + r.gauss(0, 250), c[1] + r.gauss(0, 250)) for c in (r.choice(centres) for _ in range(800))])
+
+
+def tenth_session_fields(out):
+    """The large fields of the tenth session's checks: a corridor, a grid, clusters."""
+    r = random.Random(99)
+    write(out, "corr10k", [(r.uniform(0, 50000), r.uniform(0, 200)) for _ in range(10000)])
+    r = random.Random(98)
+    pts = [(100.0 * i + r.uniform(-1, 1), 100.0 * j + r.uniform(-1, 1)) for i in range(100) for j in range(100)]
+    r.shuffle(pts)
+    write(out, "g10k", pts)
+    r = random.Random(4242)
+    centres = [(r.uniform(0, 20000), r.uniform(0, 20000)) for _ in range(40)]
+    pts = [(c[0] + r.gauss(0, 300), c[1] + r.gauss(0, 300)) for c in centres for _ in range(125)]
+    r.shuffle(pts)
+    write(out, "c5k", pts)
 
 
 if __name__ == "__main__":
