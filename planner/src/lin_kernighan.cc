@@ -220,23 +220,16 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // Per node: 4.5 up to 200 nodes (at least 900). There the 0.2 s target for ity_200 binds, and
-  // slow phases of this machine take 1.45x as long; 6 per node (at least 1200) met it only in
-  // quiet ones. Seeds 1-10, both objectives, 8 fields of 100-250 nodes: no run above 0.1 % at
-  // 6, 4.5 or even 3 per node; the sum of mean gaps 0.058 -> 0.083 -> 0.097 %. 7.2 from 1000,
-  // about 1.85 s on ity_1000 with eight racing trials (the alternate step's chains make each
-  // kick about 2x dearer); past about 1900 nodes growth slows to 4 per node, and past 2000 to 3,
-  // so that 10 000 sites stay inside 30 s in this machine's slow phases too. There 6000 + 5 n
-  // took 23-31 s open and 6000 + 4 n 19.8-29.8 s; 38 000 kicks instead of 46 000 (14 000 +
-  // 3 (n - 2000)) take 17.8 s where 46 000 took 19.8 s, for tours 0.012 % longer closed and
-  // 0.014 % open (3.3x the kicks made them only 0.010 % shorter).
-  // Between them no time target binds, and uniform fields of 400-500 sites still ended in
-  // different local optima by seed: rising to 10.8 per node at 350, 10.8 up to 500, falling to
-  // 7.2 at 1000 (the total still grows). Seeds 1-10, both objectives, 9 fields of 300-800
-  // sites: runs above 0.1 % 12 -> 6 (u400 closed 2 -> 0, u500 closed 2 -> 0), ity_500 (seeds
-  // 1-20) 1 -> 0.
-  // Open routes list the dummy everywhere, which makes each kick dearer again and each one more
-  // useful: they get two thirds
+  // Kicks per node, set where a target binds (the measurements are in BENCHMARK.md). Up to 200
+  // nodes 4.5, at least 900: ity_200's 0.2 s, which 6 met only in the machine's quiet phases,
+  // while no 100-250-node field of the checks had a run above 0.1 % even at 3. Rising to 10.8
+  // at 350 and 10.8 up to 500: no time target binds there, and uniform fields of 400-500 sites
+  // still ended in different local optima by seed. Falling to 7.2 at 1000: ity_1000's 2 s with
+  // eight racing trials (the alternate step's chains make each kick about 2x dearer). The cap,
+  // 6000 + 4 n up to 2000 nodes and 3 more per node beyond (38 000 at 10 000), keeps 10 000
+  // sites inside 30 s in slow phases; more kicks gain little there (3.3x the kicks made a
+  // uniform 10 000 0.010 % shorter). Open routes list the dummy everywhere, which makes each
+  // kick dearer and each one more useful: they get two thirds.
   const long n = problem.size();
   long per_node_x100 = 720;
   if (n <= 200) per_node_x100 = 450;
