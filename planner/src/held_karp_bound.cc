@@ -49,11 +49,14 @@ void close_one_tree(OneTree& t, int n, ForEachEdge for_each_edge) {
 
 // Prim's algorithm on the candidate graph in compressed rows with LEMON's indexed binary heap;
 // the ascent builds a 1-tree every iteration, so the rows and buffers are kept between builds
-// (a std::priority_queue over the nested adjacency lists was 77 % of the open ity_200 setup)
+// (a std::priority_queue over the nested adjacency lists was 77 % of the open ity_200 setup).
+// Each node's key is also kept in a plain array, so a relaxation reads one entry instead of the
+// heap's index and then its slot (the same trees; u10k's setup 6.2 -> 5.6 s)
 class OneTreeBuilder {
  public:
   explicit OneTreeBuilder(const CandidateGraph& graph)
-      : n_(static_cast<int>(graph.adjacency.size())), first_(n_ + 1, 0), cross_(n_, Heap::PRE_HEAP), heap_(cross_) {
+      : n_(static_cast<int>(graph.adjacency.size())), first_(n_ + 1, 0), key_(n_), cross_(n_, Heap::PRE_HEAP),
+        heap_(cross_) {
     for (int i = 0; i < n_; ++i) first_[i + 1] = first_[i] + static_cast<int>(graph.adjacency[i].size());
     target_.reserve(first_[n_]);
     cost_.reserve(first_[n_]);
@@ -68,21 +71,26 @@ class OneTreeBuilder {
     t.weight = 0;
     t.special = t.special_partner = -1;
     for (int v = 0; v < n_; ++v) cross_[v] = Heap::PRE_HEAP;
+    // key_[v]: v's priority while in the heap, +inf before it, -inf after (no w beats that)
+    std::fill(key_.begin(), key_.end(), kInf);
     heap_.clear();
     heap_.push(0, 0.0);
+    key_[0] = 0.0;
     while (!heap_.empty()) {
       const int u = heap_.top();
       const double k = heap_.prio();
       heap_.pop();
+      key_[u] = -kInf;
       t.order.push_back(u);
       t.weight += k;
+      const double pu = pi[u];
       for (int e = first_[u]; e < first_[u + 1]; ++e) {
         const int v = target_[e];
-        const auto state = heap_.state(v);
-        if (state == Heap::POST_HEAP) continue;
-        const double w = cost_[e] + pi[u] + pi[v];
-        if (state == Heap::PRE_HEAP) heap_.push(v, w), t.parent[v] = u;
-        else if (w < heap_[v]) heap_.decrease(v, w), t.parent[v] = u;
+        const double w = cost_[e] + pu + pi[v];
+        if (!(w < key_[v])) continue;
+        if (key_[v] == kInf) heap_.push(v, w);
+        else heap_.decrease(v, w);
+        key_[v] = w, t.parent[v] = u;
       }
     }
     close_one_tree(t, n_, [&](int v, auto&& visit) {
@@ -96,6 +104,7 @@ class OneTreeBuilder {
   int n_;
   std::vector<int> first_, target_;
   std::vector<double> cost_;
+  std::vector<double> key_;
   lemon::RangeMap<int> cross_;
   Heap heap_;
   OneTree tree_;
