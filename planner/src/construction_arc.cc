@@ -48,57 +48,41 @@ std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& conte
     arcs.clear();
   };
   if (sites <= 1500) {
-    // every pair, in two passes that take the same arcs as one sorted pass: the pairs no longer
-    // than r, then the longer ones among the sites still short of two links (an arc at a site
-    // with two links is never taken, wherever it comes). Sorting all n^2 / 2 pairs was 7 % of
-    // the default solver's time on ity_1000
+    // every pair, in effect: first the pairs no longer than r, then (below) the rest among the
+    // sites still short of two links. Sorting all n^2 / 2 pairs was 7 % of the default solver's
+    // time on ity_1000. r is 2.5x the median nearest-site distance: about 4 sites per disc on a
+    // uniform field
     std::vector<double> nearest(sites, std::numeric_limits<double>::infinity());
     for (int i = 0; i < sites; ++i)
       for (int j = i + 1; j < sites; ++j) {
         const double d = problem.distance(i, j);
         nearest[i] = std::min(nearest[i], d), nearest[j] = std::min(nearest[j], d);
       }
-    // 2.5x the median nearest-site distance: about 4 sites per disc on a uniform field
     std::nth_element(nearest.begin(), nearest.begin() + sites / 2, nearest.end());
     const double r = 2.5 * nearest[sites / 2];
     for (int i = 0; i < sites; ++i)
       for (int j = i + 1; j < sites; ++j)
         if (const double d = problem.distance(i, j); d <= r) arcs.push_back({d, {i, j}});
-    take_in_order();
-    std::vector<int> short_of_two;
-    for (int v = 0; v < sites; ++v)
-      if (degree[v] < 2) short_of_two.push_back(v);
-    for (size_t x = 0; x < short_of_two.size(); ++x)
-      for (size_t y = x + 1; y < short_of_two.size(); ++y) {
-        const int i = short_of_two[x], j = short_of_two[y];
-        if (const double d = problem.distance(i, j); d > r) arcs.push_back({d, {i, j}});
-      }
-    take_in_order();
   } else {
     const auto& near = context.nearest();
     for (int i = 0; i < sites; ++i)
       for (int j : near[i])
         if (i < j || std::find(near[j].begin(), near[j].end(), i) == near[j].end())
           arcs.push_back({problem.distance(i, j), {std::min(i, j), std::max(i, j)}});
-    take_in_order();
   }
-  // join what is left: repeatedly the cheapest pair of fragment ends (all pairs of ends)
-  for (;;) {
-    std::vector<int> loose;
-    for (int v = 0; v < n; ++v)
-      if (v != dummy && degree[v] < 2) loose.push_back(v);
-    double best = std::numeric_limits<double>::infinity();
-    int ba = -1, bb = -1;
-    for (size_t x = 0; x < loose.size(); ++x)
-      for (size_t y = x + 1; y < loose.size(); ++y) {
-        const int a = loose[x], b = loose[y];
-        if (!can_link(a, b)) continue;
-        const double c = problem.distance(a, b);
-        if (c < best) best = c, ba = a, bb = b;
-      }
-    if (ba < 0) break;
-    link(ba, bb);
-  }
+  take_in_order();
+  // join what is left with every pair of sites still short of two links, in the same order. An
+  // arc at a site with two links is never taken, and one offered again was refused for closing
+  // a cycle, which it still would: so this is one sorted pass over every pair, ended
+  std::vector<int> short_of_two;
+  for (int v = 0; v < sites; ++v)
+    if (degree[v] < 2) short_of_two.push_back(v);
+  for (size_t x = 0; x < short_of_two.size(); ++x)
+    for (size_t y = x + 1; y < short_of_two.size(); ++y) {
+      const int i = short_of_two[x], j = short_of_two[y];
+      arcs.push_back({problem.distance(i, j), {i, j}});
+    }
+  take_in_order();
   // close the single remaining path
   std::vector<int> ends;
   for (int v = 0; v < n; ++v)
