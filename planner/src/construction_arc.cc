@@ -71,9 +71,10 @@ std::vector<int> global_cheapest_arc(const Problem& problem, SolveContext& conte
           arcs.push_back({problem.distance(i, j), {std::min(i, j), std::max(i, j)}});
   }
   take_in_order();
-  // join what is left with every pair of sites still short of two links, in the same order. An
-  // arc at a site with two links is never taken, and one offered again was refused for closing
-  // a cycle, which it still would: so this is one sorted pass over every pair, ended
+  // join what is left with every pair of sites still short of two links, in the same order: the
+  // cheapest pair that can be linked each time. An arc at a site with two links is never taken,
+  // and one offered again was refused for closing a cycle, which it still would; so up to 1500
+  // sites the two passes take what one sorted pass over every pair would
   std::vector<int> short_of_two;
   for (int v = 0; v < sites; ++v)
     if (degree[v] < 2) short_of_two.push_back(v);
