@@ -58,16 +58,23 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // alpha-nearest candidates miss edges a good tour needs. There the linear programme's support
   // (subtour_bound.h) joins the candidates: a 500-site corridor, open, 10296.7 -> 10134.9 m
   const std::vector<int> start = global_cheapest_arc(p, c);
-  ArrayTour local(start);
-  LinKernighan first(p, cand, false);  // the first descent iterated_lin_kernighan makes too
-  first.activate_all(local);
-  first.optimize(local);
   const double tied = p.fixed_a() >= 0 ? p.big() : 0.0;
-  const double route = p.tour_cost(local.nodes()) + tied, bound = route_lower_bound(p, c.ascent());
+  const double bound = route_lower_bound(p, c.ascent());
   lk.lower_bound = bound - tied;  // in tour costs, the tied edge counted
+  // LK's first descent (the one iterated_lin_kernighan makes too) tells whether the ascent
+  // stalled; above the programme's size there is nothing to decide, so it is not made
+  bool stalled = false;
+  if (p.size() <= kSubtourBoundMaxNodes) {
+    ArrayTour local(start);
+    LinKernighan first(p, cand, false);
+    first.activate_all(local);
+    first.optimize(local);
+    const double route = p.tour_cost(local.nodes()) + tied;
+    stalled = route - bound > kStalledAscentGap * route;
+  }
   const std::vector<std::vector<int>>* lists = &cand;
   std::vector<std::vector<int>> wider;
-  if (p.size() <= kSubtourBoundMaxNodes && route - bound > kStalledAscentGap * route) {
+  if (stalled) {
     wider = cand;
     auto join = [&](int u, int v) {
       if (std::find(wider[u].begin(), wider[u].end(), v) == wider[u].end()) wider[u].push_back(v);
