@@ -22,6 +22,7 @@ add_library(romie_planner
   src/solve_context.cc
   src/subtour_bound.cc
   src/sweep.cc
+  src/two_level_tour.cc
 )
 add_library(romie::planner ALIAS romie_planner)
 target_include_directories(romie_planner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,6 +22,11 @@ class ArrayTour {
   int next(int c) const { const int p = pos_[c] + 1; return tour_[p == size() ? 0 : p]; }
   int prev(int c) const { const int p = pos_[c]; return tour_[p == 0 ? size() - 1 : p - 1]; }
   const std::vector<int>& nodes() const { return tour_; }
+  // whether b lies on the forward run from a to c, both ends included
+  bool between(int a, int b, int c) const {
+    const int pa = pos_[a], pb = pos_[b], pc = pos_[c];
+    return pa <= pc ? pa <= pb && pb <= pc : pb >= pa || pb <= pc;
+  }
 
   // replace edges (a, next a) and (c, next c) with (a, c) and (next a, next c)
   void two_opt_move(int a, int c) {

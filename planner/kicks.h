@@ -1,12 +1,14 @@
 // The perturbations of iterated LK: which four tour edges to cut, and how to reconnect the three
 // segments between them. Positions p[0] < p[1] < p[2] < p[3] cut the edges after them, so the
-// tour reads R S0 S1 S2 with S0 = p[0]+1 .. p[1], S1 = .. p[2], S2 = .. p[3].
+// tour reads R S0 S1 S2 with S0 = p[0]+1 .. p[1], S1 = .. p[2], S2 = .. p[3]. Tour: ArrayTour or
+// TwoLevelTour (whose positions, read in O(sqrt n), count from its first segment).
 #pragma once
 
 #include <random>
 #include <vector>
 
 #include "planner/array_tour.h"
+#include "planner/two_level_tour.h"
 #include "planner/problem.h"
 
 namespace romie::planner {
@@ -26,21 +28,27 @@ constexpr Arrangement kDoubleBridge = {{2, 1, 0}, {false, false, false}};
 std::vector<Arrangement> arrangements_replacing_every_cut();
 
 // the change in tour cost that arrangement `a` of the segments cut after positions p makes
-double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a);
+template <class Tour>
+double arrangement_delta(const Problem& problem, const Tour& tour, const int p[4], const Arrangement& a);
 
 // whether one of the edges cut after positions p is the tied edge
-bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4]);
+template <class Tour>
+bool cuts_tied_edge(const Problem& problem, const Tour& tour, const int p[4]);
 // whether positions p make a double bridge: four distinct cuts, none at the tied edge
-bool usable_cuts(const Problem& problem, const ArrayTour& tour, const int p[4]);
+template <class Tour>
+bool usable_cuts(const Problem& problem, const Tour& tour, const int p[4]);
 
 // applies arrangement `a` with at most six journaled reversals
-void arrange(ArrayTour& tour, const int p[4], const Arrangement& a);
+template <class Tour>
+void arrange(Tour& tour, const int p[4], const Arrangement& a);
 
 // the eight nodes at the ends of the cut edges
-void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]);
+template <class Tour>
+void cut_ends(const Tour& tour, const int p[4], int ends[8]);
 
 // cut points near one another in space: a random node and short random walks over the candidates
-void spatial_cuts(const ArrayTour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
+template <class Tour>
+void spatial_cuts(const Tour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
                   int p[4]);
 
 // cut points near one another in the tour: segments of at most 50 nodes (n >= 8)
@@ -50,7 +58,8 @@ void segment_cuts(int n, std::mt19937_64& rng, int p[4]);
 // (never at the tied edge), whatever they cost; `ends` gets the cut edges' end nodes, where LK
 // should repair. Far-reaching where the kicks above are local: it gives each racing trial of
 // iterated LK its own start, away from the basin the shared local optimum sits in
-void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng, int count,
+template <class Tour>
+void scatter_double_bridges(const Problem& problem, Tour& tour, std::mt19937_64& rng, int count,
                             std::vector<int>* ends);
 
 // Cuts four of the tour's 12 longest edges (on an open route the free end is always in that
@@ -58,7 +67,8 @@ void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt1993
 // are the links, so this kick reorders whole clusters and moves the free end across the field,
 // which the two kinds above (within about 50 tour positions) cannot. Returns false, changing
 // nothing, when no draw avoids the tied edge; else the cut ends and the change in cost.
-bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng,
+template <class Tour>
+bool long_edge_kick(const Problem& problem, Tour& tour, std::mt19937_64& rng,
                     const std::vector<Arrangement>& arrangements, int ends[8], double* delta);
 
 }  // namespace romie::planner

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/array_tour.h"
+#include "planner/two_level_tour.h"
 #include "planner/problem.h"
 #include "planner/solver.h"
 
@@ -24,16 +25,22 @@ class LinKernighan {
                bool alternate_chains = true);
 
   void set_alternate_chains(bool on) { alternate_chains_ = on; }
-  // improves `tour` until no node in the queue yields an improving move; returns the gain
-  double optimize(ArrayTour& tour);
+  // improves `tour` until no node in the queue yields an improving move; returns the gain.
+  // Tour: ArrayTour or TwoLevelTour
+  template <class Tour>
+  double optimize(Tour& tour);
   // queue a node whose neighbourhood changed (don't-look bit off)
   void activate(int node);
-  void activate_all(const ArrayTour& tour);
+  template <class Tour>
+  void activate_all(const Tour& tour);
 
  private:
-  bool improve_from(ArrayTour& tour, int t1, double* gain);
-  bool step(ArrayTour& tour, int level, int t1, int t2, double g);
-  bool or3_from(ArrayTour& tour, int t1, double* gain);
+  template <class Tour>
+  bool improve_from(Tour& tour, int t1, double* gain);
+  template <class Tour>
+  bool step(Tour& tour, int level, int t1, int t2, double g);
+  template <class Tour>
+  bool or3_from(Tour& tour, int t1, double* gain);
   bool was_added(int a, int b) const;
 
   const Problem& problem_;

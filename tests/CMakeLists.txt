@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(romie_tests
   planner/array_tour_test.cc
+  planner/two_level_tour_test.cc
   planner/edge_assembly_test.cc
   planner/exploration_test.cc
   planner/held_karp_bound_test.cc

@@ -1,14 +1,15 @@
 #include "planner/kicks.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace romie::planner {
 
 namespace {
 
 // calls f(u, v) for each of the four joins arrangement `a` makes, R's end to R's start
-template <class F>
-void for_each_join(const ArrayTour& tour, const int p[4], const Arrangement& a, F f) {
+template <class Tour, class F>
+void for_each_join(const Tour& tour, const int p[4], const Arrangement& a, F f) {
   const int n = tour.size();
   auto at = [&](int i) { return tour.at(i % n); };
   int from = at(p[0]);
@@ -23,7 +24,8 @@ void for_each_join(const ArrayTour& tour, const int p[4], const Arrangement& a, 
 // whether arrangement `a` joins again two nodes whose edge it cuts. When R and every segment
 // hold two nodes or more, these are the arrangements that keep a cut edge in place; a one-node
 // piece adds some, since turning one node changes nothing
-bool keeps_a_cut_edge(const ArrayTour& tour, const int p[4], const Arrangement& a) {
+template <class Tour>
+bool keeps_a_cut_edge(const Tour& tour, const int p[4], const Arrangement& a) {
   const int n = tour.size();
   bool kept = false;
   for_each_join(tour, p, a, [&](int u, int v) {
@@ -37,7 +39,8 @@ bool keeps_a_cut_edge(const ArrayTour& tour, const int p[4], const Arrangement& 
 
 }  // namespace
 
-void spatial_cuts(const ArrayTour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
+template <class Tour>
+void spatial_cuts(const Tour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
                   int p[4]) {
   int w = static_cast<int>(rng() % static_cast<unsigned>(tour.size()));
   for (int c = 0; c < 4; ++c) {
@@ -57,7 +60,8 @@ void segment_cuts(int n, std::mt19937_64& rng, int p[4]) {
   for (int c = 1; c < 4; ++c) p[c] = p[c - 1] + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
 }
 
-void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng, int count,
+template <class Tour>
+void scatter_double_bridges(const Problem& problem, Tour& tour, std::mt19937_64& rng, int count,
                             std::vector<int>* ends) {
   const int n = tour.size();
   ends->clear();
@@ -74,7 +78,8 @@ void scatter_double_bridges(const Problem& problem, ArrayTour& tour, std::mt1993
   }
 }
 
-double arrangement_delta(const Problem& problem, const ArrayTour& tour, const int p[4], const Arrangement& a) {
+template <class Tour>
+double arrangement_delta(const Problem& problem, const Tour& tour, const int p[4], const Arrangement& a) {
   const int n = tour.size();
   double delta = 0;
   for_each_join(tour, p, a, [&](int u, int v) { delta += problem.cost(u, v); });
@@ -82,18 +87,21 @@ double arrangement_delta(const Problem& problem, const ArrayTour& tour, const in
   return delta;
 }
 
-bool cuts_tied_edge(const Problem& problem, const ArrayTour& tour, const int p[4]) {
+template <class Tour>
+bool cuts_tied_edge(const Problem& problem, const Tour& tour, const int p[4]) {
   const int n = tour.size();
   bool fixed = false;
   for (int c = 0; c < 4; ++c) fixed |= problem.is_fixed(tour.at(p[c]), tour.at((p[c] + 1) % n));
   return fixed;
 }
 
-bool usable_cuts(const Problem& problem, const ArrayTour& tour, const int p[4]) {
+template <class Tour>
+bool usable_cuts(const Problem& problem, const Tour& tour, const int p[4]) {
   return p[0] != p[1] && p[1] != p[2] && p[2] != p[3] && !cuts_tied_edge(problem, tour, p);
 }
 
-void cut_ends(const ArrayTour& tour, const int p[4], int ends[8]) {
+template <class Tour>
+void cut_ends(const Tour& tour, const int p[4], int ends[8]) {
   const int n = tour.size();
   for (int c = 0; c < 4; ++c) ends[2 * c] = tour.at(p[c]), ends[2 * c + 1] = tour.at((p[c] + 1) % n);
 }
@@ -116,22 +124,18 @@ std::vector<Arrangement> arrangements_replacing_every_cut() {
   return all;
 }
 
-void arrange(ArrayTour& tour, const int p[4], const Arrangement& a) {
+template <class Tour>
+void arrange(Tour& tour, const int p[4], const Arrangement& a) {
   struct Slot {
-    int segment, length;
+    int segment, first, last;  // the segment's nodes at the slot's ends, in tour order
     bool reversed;
   };
   Slot slots[3];
-  for (int k = 0; k < 3; ++k) slots[k] = {k, p[k + 1] - p[k], false};
-  auto start = [&](int slot) {
-    int pos = p[0] + 1;
-    for (int k = 0; k < slot; ++k) pos += slots[k].length;
-    return pos;
-  };
+  for (int k = 0; k < 3; ++k) slots[k] = {k, tour.at(p[k] + 1), tour.at(p[k + 1]), false};
   auto flip = [&](int i, int j) {  // reverse slots i..j
-    tour.reverse_run(tour.at(start(i)), tour.at(start(j) + slots[j].length - 1));
+    tour.reverse_run(slots[i].first, slots[j].last);
     std::reverse(slots + i, slots + j + 1);
-    for (int k = i; k <= j; ++k) slots[k].reversed = !slots[k].reversed;
+    for (int k = i; k <= j; ++k) std::swap(slots[k].first, slots[k].last), slots[k].reversed = !slots[k].reversed;
   };
   for (int i = 0; i < 3; ++i) {
     int j = i;
@@ -141,8 +145,23 @@ void arrange(ArrayTour& tour, const int p[4], const Arrangement& a) {
   }
 }
 
-bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rng,
+namespace {
+
+// an array to read positions from: the tour itself, or a copy of a two-level list's order
+// (which reads at(0) first, so positions agree)
+const ArrayTour& as_array(const ArrayTour& tour, std::optional<ArrayTour>&) { return tour; }
+const ArrayTour& as_array(const TwoLevelTour& tour, std::optional<ArrayTour>& copy) {
+  copy.emplace(tour.nodes(), false);
+  return *copy;
+}
+
+}  // namespace
+
+template <class Tour>
+bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
                     const std::vector<Arrangement>& arrangements, int ends[8], double* delta) {
+  std::optional<ArrayTour> copy;
+  const ArrayTour& tour = as_array(real, copy);  // every position is read, in the scan below
   const int n = tour.size();
   std::vector<int> positions(n);
   for (int i = 0; i < n; ++i) positions[i] = i;
@@ -177,8 +196,22 @@ bool long_edge_kick(const Problem& problem, ArrayTour& tour, std::mt19937_64& rn
   if (!best_arrangement) return false;
   cut_ends(tour, p, ends);
   *delta = best;
-  arrange(tour, p, *best_arrangement);
+  arrange(real, p, *best_arrangement);
   return true;
 }
+
+#define ROMIE_KICKS_FOR(Tour)                                                                                 \
+  template double arrangement_delta(const Problem&, const Tour&, const int[4], const Arrangement&);          \
+  template bool cuts_tied_edge(const Problem&, const Tour&, const int[4]);                                   \
+  template bool usable_cuts(const Problem&, const Tour&, const int[4]);                                      \
+  template void arrange(Tour&, const int[4], const Arrangement&);                                            \
+  template void cut_ends(const Tour&, const int[4], int[8]);                                                 \
+  template void spatial_cuts(const Tour&, const std::vector<std::vector<int>>&, std::mt19937_64&, int[4]);   \
+  template void scatter_double_bridges(const Problem&, Tour&, std::mt19937_64&, int, std::vector<int>*);     \
+  template bool long_edge_kick(const Problem&, Tour&, std::mt19937_64&, const std::vector<Arrangement>&, int[8], \
+                               double*);
+ROMIE_KICKS_FOR(ArrayTour)
+ROMIE_KICKS_FOR(TwoLevelTour)
+#undef ROMIE_KICKS_FOR
 
 }  // namespace romie::planner

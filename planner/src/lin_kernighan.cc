@@ -34,8 +34,9 @@ void LinKernighan::activate(int node) {
   queue_.push_back(node);
 }
 
-void LinKernighan::activate_all(const ArrayTour& tour) {
-  for (int k = 0; k < tour.size(); ++k) activate(tour.at(k));
+template <class Tour>
+void LinKernighan::activate_all(const Tour& tour) {
+  for (int c : tour.nodes()) activate(c);
 }
 
 bool LinKernighan::was_added(int a, int b) const {
@@ -44,7 +45,8 @@ bool LinKernighan::was_added(int a, int b) const {
   return false;
 }
 
-double LinKernighan::optimize(ArrayTour& tour) {
+template <class Tour>
+double LinKernighan::optimize(Tour& tour) {
   double total = 0;
   while (head_ < queue_.size()) {
     const int t1 = queue_[head_++];
@@ -66,7 +68,8 @@ double LinKernighan::optimize(ArrayTour& tour) {
   return total;
 }
 
-bool LinKernighan::improve_from(ArrayTour& tour, int t1, double* gain) {
+template <class Tour>
+bool LinKernighan::improve_from(Tour& tour, int t1, double* gain) {
   for (int side = 0; side < 2; ++side) {
     const int t2 = side == 0 ? tour.next(t1) : tour.prev(t1);
     if (problem_.is_fixed(t1, t2)) continue;
@@ -88,7 +91,8 @@ bool LinKernighan::improve_from(ArrayTour& tour, int t1, double* gain) {
 // one LK level: edge (t1,t2) is the one to break next and g the gain so far. The chain goes on
 // while the gain criterion holds, remembering its best closing point; alternatives at the first
 // levels are tried only while nothing improving has been found
-bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
+template <class Tour>
+bool LinKernighan::step(Tour& tour, int level, int t1, int t2, double g) {
   const bool forward = tour.next(t1) == t2;
   const int breadth = level == 1 ? 3 : level == 2 ? 2 : 1;  // measured on ity_200..1000 at equal time
   struct Alt {
@@ -141,7 +145,8 @@ bool LinKernighan::step(ArrayTour& tour, int level, int t1, int t2, double g) {
 // is positive goes on as an LK chain from t6 (level 3), in candidate order, as in LK's paper:
 // the closed-only form left 5 wide clusters of 1200 sites 0.6 % longer for every seed, since
 // moving where a route enters a cluster needs a chain that starts with this step
-bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
+template <class Tour>
+bool LinKernighan::or3_from(Tour& tour, int t1, double* gain) {
   const int n = tour.size();
   if (n < 8) return false;
   // removes (a,b) and (c,d), b after a and d after c in one direction, and adds (a,c) and (b,d):
@@ -154,8 +159,8 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
     const bool fw = side == 0;
     auto succ = [&](int c) { return fw ? tour.next(c) : tour.prev(c); };
     auto pred = [&](int c) { return fw ? tour.prev(c) : tour.next(c); };
-    // steps from a to b along the direction
-    auto ahead = [&](int a, int b) { return fw ? (tour.pos(b) - tour.pos(a) + n) % n : (tour.pos(a) - tour.pos(b) + n) % n; };
+    // whether b lies on the run from a to c along the direction
+    auto between = [&](int a, int b, int c) { return fw ? tour.between(a, b, c) : tour.between(c, b, a); };
     const int t2 = succ(t1);
     if (problem_.is_fixed(t1, t2)) continue;
     const double g0 = problem_.cost(t1, t2);
@@ -167,12 +172,11 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
       const int t4 = succ(t3);
       if (t4 == t1 || problem_.is_fixed(t3, t4)) continue;
       const double g2 = g1 + problem_.cost(t3, t4);
-      const int span = ahead(t2, t3);
       const auto& l4 = candidates_[t4];
       for (size_t q = 0; q < l4.size(); ++q) {
         const int t5 = l4[q];
         const double g3 = g2 - candidate_cost_[t4][q];
-        if (g3 <= kEps || ahead(t2, t5) > span) continue;  // t5 must lie on t2 .. t3
+        if (g3 <= kEps || !between(t2, t5, t3)) continue;  // t5 must lie on t2 .. t3
         for (int v = 0; v < 2; ++v) {
           const int t6 = v == 0 ? succ(t5) : pred(t5);
           if ((v == 0 && t5 == t3) || (v == 1 && t5 == t2) || problem_.is_fixed(t5, t6)) continue;
@@ -215,6 +219,11 @@ bool LinKernighan::or3_from(ArrayTour& tour, int t1, double* gain) {
   return false;
 }
 
+template double LinKernighan::optimize<ArrayTour>(ArrayTour&);
+template double LinKernighan::optimize<TwoLevelTour>(TwoLevelTour&);
+template void LinKernighan::activate_all<ArrayTour>(const ArrayTour&);
+template void LinKernighan::activate_all<TwoLevelTour>(const TwoLevelTour&);
+
 double meets_bound_below(double bound) {
   return std::isfinite(bound) ? bound + 1e-9 * std::abs(bound) : -std::numeric_limits<double>::infinity();
 }
@@ -254,8 +263,9 @@ constexpr int kScatterNodesPerBridge = 25;
 
 // kicks from `tour` until `budget` kicks, the deadline, or a tour cost of `stop_at` or less;
 // returns the kicks made
+template <class Tour>
 long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
-                ArrayTour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double stop_at) {
+                Tour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double stop_at) {
   double cost = problem.tour_cost(tour.nodes());  // kept up to date kick by kick
   const int n = problem.size();
   std::mt19937_64 rng(seed);
@@ -340,26 +350,32 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
                                         long* kicks_done) {
   const int n = problem.size();
-  ArrayTour tour(initial);
   // the first descent keeps only the alternate step's closing moves: the trials then start from
   // a local optimum with more left to find (seeds 1-10, runs above 0.1 % from a chained descent
   // -> from this one: ity_500 closed 3 -> 0, open 2 -> 0, c1200_5 closed 6 -> 5)
   LinKernighan lk(problem, candidates, false);
-  lk.activate_all(tour);
-  lk.optimize(tour);
-  lk.set_alternate_chains(true);
-  tour.clear_journal();
-  if (n < 8) {
-    if (kicks_done) *kicks_done = 0;
-    return tour.nodes();
-  }
+  auto descend = [&lk](auto& tour) {
+    lk.activate_all(tour);
+    lk.optimize(tour);
+    lk.set_alternate_chains(true);
+    tour.clear_journal();
+  };
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   // the tour cost at which the search stops: optimal, or within the tolerance of the bound
   const double stop_at = meets_bound_below(options.lower_bound) + options.tolerance;
   if (n > kRaceMaxNodes) {
+    // one trial, on a two-level list: a reversal there costs O(sqrt n), not O(n)
+    TwoLevelTour tour(initial);
+    descend(tour);
     const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
                               stop_at);
     if (kicks_done) *kicks_done = k;
+    return tour.nodes();
+  }
+  ArrayTour tour(initial);
+  descend(tour);
+  if (n < 8) {
+    if (kicks_done) *kicks_done = 0;
     return tour.nodes();
   }
   // up to 2000 nodes a race: kRaceTrials trials, a kRaceParts-th of the budget (and of the

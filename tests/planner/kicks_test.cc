@@ -51,7 +51,18 @@ TEST(Kicks, ArrangementsAreExactlyThoseReplacingEveryCutEdge) {
   EXPECT_EQ(listed.count(rearranged(tour, p, kDoubleBridge)), 1u);
 }
 
-TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
+// the tour read forward from its first node in `start`
+template <class Tour>
+std::vector<int> read_from_start(const Tour& tour, const std::vector<int>& start) {
+  std::vector<int> order;
+  for (int k = 0, c = start[0]; k < tour.size(); ++k, c = tour.next(c)) order.push_back(c);
+  return order;
+}
+
+// on an array (the second argument keeps its journal) and on a two-level list of segments of 3
+// nodes (whose positions count from its first segment, which reversals move)
+template <class Tour>
+void expect_arrangements_made_at_their_cost(int segment_size) {
   const SiteSet sites = testing::random_planar(40, 3);
   const Problem problem(sites, ProblemSpec{});
   const std::vector<int> start = path_cheapest_arc(problem);
@@ -61,18 +72,25 @@ TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
       int p[4];
       segment_cuts(problem.size(), rng, p);
       if (p[0] == p[1] || p[1] == p[2] || p[2] == p[3]) continue;
-      ArrayTour tour(start);
+      Tour tour(start, segment_size);
       const double delta = arrangement_delta(problem, tour, p, a);
       arrange(tour, p, a);
-      EXPECT_EQ(tour.nodes(), rearranged(start, p, a));
+      EXPECT_EQ(read_from_start(tour, start), rearranged(start, p, a));
       EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
       tour.undo_journal();
-      EXPECT_EQ(tour.nodes(), start);
+      EXPECT_EQ(read_from_start(tour, start), start);
     }
   }
 }
 
-TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
+TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
+  expect_arrangements_made_at_their_cost<ArrayTour>(true);
+  expect_arrangements_made_at_their_cost<TwoLevelTour>(3);
+}
+
+// as above, on segments of 5 nodes
+template <class Tour>
+void expect_long_edge_kicks(int segment_size) {
   const SiteSet sites = testing::random_planar(200, 8);
   for (Objective objective : {Objective::Closed, Objective::Open}) {
     ProblemSpec spec;
@@ -87,7 +105,7 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
     std::mt19937_64 rng(9);
     int free_end_cuts = 0;
     for (int kick = 0; kick < 40; ++kick) {
-      ArrayTour tour(start);
+      Tour tour(start, segment_size);
       int ends[8];
       double delta = 0;
       ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), ends, &delta));
@@ -108,6 +126,11 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
       EXPECT_GT(free_end_cuts, 0);
     }
   }
+}
+
+TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
+  expect_long_edge_kicks<ArrayTour>(true);
+  expect_long_edge_kicks<TwoLevelTour>(5);
 }
 
 // scattered double bridges reach across the whole tour, change it only at the ends they report,

@@ -26,6 +26,32 @@ TEST(LinKernighan, GainIsTheTourCostItRemoves) {
   }
 }
 
+// LK on a two-level list (segments of 7 nodes, so most moves cross segments) reports as its
+// gain what it removed, and lands as low as on an array. The two are not the same search: an
+// array's 2-opt move reverses the shorter side, the list's the run it is given, and where the
+// tour then reads in the other direction LK tries its two sides in the other order
+TEST(LinKernighan, OnATwoLevelListGainsWhatItRemovesAsOnAnArray) {
+  double on_lists = 0, on_arrays = 0;
+  for (int seed = 1; seed <= 6; ++seed) {
+    const SiteSet sites = testing::random_planar(400, seed);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    const auto start = path_cheapest_arc(p);
+    LinKernighan lk(p, c.alpha_candidates());
+    TwoLevelTour list(start, 7);
+    lk.activate_all(list);
+    const double gain = lk.optimize(list);
+    EXPECT_NEAR(p.tour_cost(start) - gain, p.tour_cost(list.nodes()), 1e-6);
+    EXPECT_TRUE(is_valid_tour(p, list.nodes()));
+    ArrayTour array(start);
+    lk.activate_all(array);
+    lk.optimize(array);
+    on_lists += p.tour_cost(list.nodes());
+    on_arrays += p.tour_cost(array.nodes());
+  }
+  EXPECT_NEAR(on_lists / on_arrays, 1.0, 0.005);  // 1.0012 when written
+}
+
 // LK's alternate first step going on as a chain reaches moves that its closing 3-opt moves and
 // the 2-opt chains do not: it improves true local optima of the search without it
 TEST(LinKernighan, AlternateChainsImproveOnTheClosedOnlySearch) {
@@ -78,6 +104,28 @@ TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   EXPECT_TRUE(is_valid_tour(p, ilk));
   EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only.nodes()));
   EXPECT_EQ(kicks, 2000);  // the race's six trials and its winner spend the whole budget
+}
+
+// above 2000 nodes one trial kicks on a two-level list
+TEST(IteratedLinKernighan, OnMoreThan2000NodesKicksOnATwoLevelList) {
+  const SiteSet sites = testing::random_planar(2100, 10);
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  const Problem p(sites, spec);
+  SolveContext c(p);
+  const auto start = path_cheapest_arc(p);
+  ArrayTour lk_only(start);
+  LinKernighan lk(p, c.alpha_candidates(), false);
+  lk.activate_all(lk_only);
+  lk.optimize(lk_only);
+  IteratedLkOptions o;
+  o.kicks = 300;
+  long kicks = 0;
+  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
+  EXPECT_TRUE(is_valid_tour(p, ilk));
+  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only.nodes()));
+  EXPECT_EQ(kicks, 300);
+  EXPECT_EQ(iterated_lin_kernighan(p, c.alpha_candidates(), start, o, nullptr), ilk);  // deterministic
 }
 
 // a tour that meets the proven bound is optimal: with a bound above any tour no kick is made,
