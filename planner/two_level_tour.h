@@ -22,8 +22,8 @@ class TwoLevelTour {
 
   int size() const { return n_; }
   int next(int c) const {
-    const Segment& s = segs_[seg_[c]];
-    const int i = idx_[c];
+    const Segment& s = segs_[place_[c].seg];
+    const int i = place_[c].idx;
     if (s.reversed == reversed_) {
       if (i + 1 < s.hi) return buf_[i + 1];
     } else if (i > s.lo) {
@@ -33,8 +33,8 @@ class TwoLevelTour {
     return t.reversed == reversed_ ? buf_[t.lo] : buf_[t.hi - 1];
   }
   int prev(int c) const {
-    const Segment& s = segs_[seg_[c]];
-    const int i = idx_[c];
+    const Segment& s = segs_[place_[c].seg];
+    const int i = place_[c].idx;
     if (s.reversed == reversed_) {
       if (i > s.lo) return buf_[i - 1];
     } else if (i + 1 < s.hi) {
@@ -85,30 +85,30 @@ class TwoLevelTour {
   };
 
   // c's place in raw order: segment rank, then offset from the segment's raw head
-  std::int64_t key(int c) const { return (std::int64_t{segs_[seg_[c]].rank} << 32) | offset(c); }
+  std::int64_t key(int c) const { return (std::int64_t{segs_[place_[c].seg].rank} << 32) | offset(c); }
   int offset(int c) const {
-    const Segment& s = segs_[seg_[c]];
-    return s.reversed ? s.hi - 1 - idx_[c] : idx_[c] - s.lo;
+    const Segment& s = segs_[place_[c].seg];
+    return s.reversed ? s.hi - 1 - place_[c].idx : place_[c].idx - s.lo;
   }
   int raw_head(int s) const { return segs_[s].reversed ? buf_[segs_[s].hi - 1] : buf_[segs_[s].lo]; }
   int raw_tail(int s) const { return segs_[s].reversed ? buf_[segs_[s].lo] : buf_[segs_[s].hi - 1]; }
   int raw_next(int c) const {
-    const Segment& s = segs_[seg_[c]];
-    const int i = idx_[c];
+    const Segment& s = segs_[place_[c].seg];
+    const int i = place_[c].idx;
     if (!s.reversed) return i + 1 < s.hi ? buf_[i + 1] : raw_head(s.next);
     return i > s.lo ? buf_[i - 1] : raw_head(s.next);
   }
   int raw_prev(int c) const {
-    const Segment& s = segs_[seg_[c]];
-    const int i = idx_[c];
+    const Segment& s = segs_[place_[c].seg];
+    const int i = place_[c].idx;
     if (!s.reversed) return i > s.lo ? buf_[i - 1] : raw_tail(s.prev);
     return i + 1 < s.hi ? buf_[i + 1] : raw_tail(s.prev);
   }
   // segments the raw run a..b touches beyond its first: 0 inside one segment, all when it wraps
   int span(int a, int b) const {
     const int count = segments();
-    if (seg_[a] == seg_[b]) return offset(a) <= offset(b) ? 0 : count;
-    return (segs_[seg_[b]].rank - segs_[seg_[a]].rank + count) % count;
+    if (place_[a].seg == place_[b].seg) return offset(a) <= offset(b) ? 0 : count;
+    return (segs_[place_[b].seg].rank - segs_[place_[a].seg].rank + count) % count;
   }
 
   // reverses the run from first to last exactly, without journaling
@@ -129,7 +129,10 @@ class TwoLevelTour {
   bool reversed_ = false;  // the whole tour is read backwards
   bool oversized_ = false;  // a segment has outgrown the limit: rebuilt after the reversal
   int rebuilds_ = 0, recentres_ = 0;
-  std::vector<int> seg_, idx_;  // a node's segment and its place in buf_
+  struct Place {
+    int seg, idx;  // a node's segment and its place in buf_: read together
+  };
+  std::vector<Place> place_;
   std::vector<int> buf_;
   int stretch_ = 0;  // room in buf_ per segment
   std::vector<Segment> segs_;

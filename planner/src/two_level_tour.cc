@@ -18,7 +18,7 @@ constexpr double kSizePerRootN = 2.0;
 }  // namespace
 
 TwoLevelTour::TwoLevelTour(const std::vector<int>& tour, int segment_size)
-    : n_(static_cast<int>(tour.size())), seg_(tour.size()), idx_(tour.size()) {
+    : n_(static_cast<int>(tour.size())), place_(tour.size()) {
   segment_size_ = segment_size > 0 ? segment_size : std::max(8, static_cast<int>(std::lround(kSizePerRootN * std::sqrt(n_))));
   build(tour);
 }
@@ -36,7 +36,7 @@ void TwoLevelTour::build(const std::vector<int>& tour) {
     const long from = static_cast<long>(k) * n_ / count, to = static_cast<long>(k + 1) * n_ / count;
     s.lo = k * stretch_ + (stretch_ - static_cast<int>(to - from)) / 2;
     s.hi = s.lo;
-    for (long i = from; i < to; ++i) seg_[tour[i]] = k, idx_[tour[i]] = s.hi, buf_[s.hi++] = tour[i];
+    for (long i = from; i < to; ++i) place_[tour[i]] = {k, s.hi}, buf_[s.hi++] = tour[i];
     s.rank = k, s.next = (k + 1) % count, s.prev = (k + count - 1) % count;
     by_rank_[k] = k;
   }
@@ -46,7 +46,7 @@ void TwoLevelTour::build(const std::vector<int>& tour) {
 
 int TwoLevelTour::pos(int c) const {
   int raw = offset(c);
-  for (int r = 0; r < segs_[seg_[c]].rank; ++r) raw += segs_[by_rank_[r]].size();
+  for (int r = 0; r < segs_[place_[c].seg].rank; ++r) raw += segs_[by_rank_[r]].size();
   return reversed_ ? (n_ - raw) % n_ : raw;
 }
 
@@ -82,8 +82,8 @@ void TwoLevelTour::flip(int first, int last) {
   if (first == last) return;
   // the same nodes in raw order: a .. b
   const int a = reversed_ ? last : first, b = reversed_ ? first : last;
-  if (seg_[a] == seg_[b] && offset(a) <= offset(b)) {  // most runs LK reverses: inside one segment
-    reverse_inside(seg_[a], a, b);
+  if (place_[a].seg == place_[b].seg && offset(a) <= offset(b)) {  // most runs LK reverses: inside one segment
+    reverse_inside(place_[a].seg, a, b);
     return;
   }
   if (raw_next(b) == a) {  // the whole tour: it reads backwards
@@ -104,10 +104,10 @@ void TwoLevelTour::flip(int first, int last) {
 
 // the raw run a .. b, which does not wrap around the ring
 void TwoLevelTour::raw_reverse(int a, int b) {
-  if (seg_[a] != seg_[b]) split_before(a);
-  if (seg_[a] != seg_[b]) split_after(b, seg_[a]);
-  if (seg_[a] == seg_[b]) reverse_inside(seg_[a], a, b);
-  else reverse_segments(seg_[a], seg_[b]);
+  if (place_[a].seg != place_[b].seg) split_before(a);
+  if (place_[a].seg != place_[b].seg) split_after(b, place_[a].seg);
+  if (place_[a].seg == place_[b].seg) reverse_inside(place_[a].seg, a, b);
+  else reverse_segments(place_[a].seg, place_[b].seg);
 }
 
 void TwoLevelTour::reverse_inside(int s, int a, int b) {
@@ -116,18 +116,18 @@ void TwoLevelTour::reverse_inside(int s, int a, int b) {
     g.reversed = !g.reversed;
     return;
   }
-  int i = idx_[a], j = idx_[b];
+  int i = place_[a].idx, j = place_[b].idx;
   if (i > j) std::swap(i, j);
   for (; i < j; ++i, --j) {
     const int x = buf_[i], y = buf_[j];
-    buf_[i] = y, idx_[y] = i;
-    buf_[j] = x, idx_[x] = j;
+    buf_[i] = y, place_[y].idx = i;
+    buf_[j] = x, place_[x].idx = j;
   }
 }
 
 // makes a the raw head of a segment: the smaller side of it moves to the neighbour
 void TwoLevelTour::split_before(int a) {
-  const int s = seg_[a], o = offset(a), size = segs_[s].size();
+  const int s = place_[a].seg, o = offset(a), size = segs_[s].size();
   if (o == 0) return;
   if (o <= size - o) move_piece(s, 0, o - 1, segs_[s].prev, true);
   else move_piece(s, o, size - 1, segs_[s].next, false);
@@ -135,7 +135,7 @@ void TwoLevelTour::split_before(int a) {
 
 // makes b the raw tail of a segment, never putting nodes in front of segment keep_head_of's head
 void TwoLevelTour::split_after(int b, int keep_head_of) {
-  const int s = seg_[b], o = offset(b), size = segs_[s].size();
+  const int s = place_[b].seg, o = offset(b), size = segs_[s].size();
   if (o == size - 1) return;
   if (size - 1 - o <= o + 1 && segs_[s].next != keep_head_of) move_piece(s, o + 1, size - 1, segs_[s].next, false);
   else move_piece(s, 0, o, segs_[s].prev, true);
@@ -153,14 +153,14 @@ void TwoLevelTour::move_piece(int from, int lo, int hi, int to, bool to_tail) {
   // stored order is raw order, backwards in a reversed segment; the piece goes at the stored
   // back for a raw tail of an unreversed segment or a raw head of a reversed one
   if (t.reversed) std::reverse(piece_.begin(), piece_.end());
-  const bool at_back = to_tail != t.reversed;
+  const bool place_back = to_tail != t.reversed;
   const int base = to * stretch_;
-  if ((at_back && t.hi + m > base + stretch_) || (!at_back && t.lo - m < base)) recentre(to, at_back ? 0 : m, at_back ? m : 0);
-  if (at_back) {
-    for (int c : piece_) seg_[c] = to, idx_[c] = t.hi, buf_[t.hi++] = c;
+  if ((place_back && t.hi + m > base + stretch_) || (!place_back && t.lo - m < base)) recentre(to, place_back ? 0 : m, place_back ? m : 0);
+  if (place_back) {
+    for (int c : piece_) place_[c] = {to, t.hi}, buf_[t.hi++] = c;
   } else {
     t.lo -= m;
-    for (int k = 0; k < m; ++k) seg_[piece_[k]] = to, idx_[piece_[k]] = t.lo + k, buf_[t.lo + k] = piece_[k];
+    for (int k = 0; k < m; ++k) place_[piece_[k]] = {to, t.lo + k}, buf_[t.lo + k] = piece_[k];
   }
   if (t.size() > kOversize * segment_size_) oversized_ = true;
 }
@@ -172,7 +172,7 @@ void TwoLevelTour::recentre(int s, int front, int back) {
   Segment& g = segs_[s];
   const int size = g.size(), lo = s * stretch_ + (stretch_ - size - front - back) / 2 + front;
   piece_copy_.assign(buf_.begin() + g.lo, buf_.begin() + g.hi);
-  for (int k = 0; k < size; ++k) buf_[lo + k] = piece_copy_[k], idx_[piece_copy_[k]] = lo + k;
+  for (int k = 0; k < size; ++k) buf_[lo + k] = piece_copy_[k], place_[piece_copy_[k]].idx = lo + k;
   g.lo = lo, g.hi = lo + size;
 }
 

@@ -8,6 +8,16 @@
 namespace romie::planner {
 namespace {
 
+// LK's local optimum from `start`, on an array
+std::vector<int> lk_optimum(const Problem& p, const std::vector<std::vector<int>>& candidates,
+                            const std::vector<int>& start) {
+  ArrayTour tour(start);
+  LinKernighan lk(p, candidates);
+  lk.activate_all(tour);
+  lk.optimize(tour);
+  return tour.nodes();
+}
+
 TEST(LinKernighan, GainIsTheTourCostItRemoves) {
   const SiteSet sites = testing::random_planar(300, 5);
   for (Objective o : {Objective::Closed, Objective::Open}) {
@@ -93,16 +103,13 @@ TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   const Problem p(sites, spec);
   SolveContext c(p);
   const auto start = path_cheapest_arc(p);
-  ArrayTour lk_only(start);
-  LinKernighan lk(p, c.alpha_candidates());
-  lk.activate_all(lk_only);
-  lk.optimize(lk_only);
+  const auto lk_only = lk_optimum(p, c.alpha_candidates(), start);
   IteratedLkOptions o;
   o.kicks = 2000;
   long kicks = 0;
   const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
   EXPECT_TRUE(is_valid_tour(p, ilk));
-  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only.nodes()));
+  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only));
   EXPECT_EQ(kicks, 2000);  // the race's six trials and its winner spend the whole budget
 }
 
@@ -114,16 +121,13 @@ TEST(IteratedLinKernighan, OnMoreThan2000NodesKicksOnATwoLevelList) {
   const Problem p(sites, spec);
   SolveContext c(p);
   const auto start = path_cheapest_arc(p);
-  ArrayTour lk_only(start);
-  LinKernighan lk(p, c.alpha_candidates(), false);
-  lk.activate_all(lk_only);
-  lk.optimize(lk_only);
+  const auto lk_only = lk_optimum(p, c.alpha_candidates(), start);
   IteratedLkOptions o;
   o.kicks = 300;
   long kicks = 0;
   const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
   EXPECT_TRUE(is_valid_tour(p, ilk));
-  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only.nodes()));
+  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only));
   EXPECT_EQ(kicks, 300);
   EXPECT_EQ(iterated_lin_kernighan(p, c.alpha_candidates(), start, o, nullptr), ilk);  // deterministic
 }

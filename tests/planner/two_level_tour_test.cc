@@ -26,6 +26,14 @@ std::vector<int> read_from(const Tour& t, int from) {
   return order;
 }
 
+// the same random run reversed on both
+void reverse_random_run(ArrayTour& want, TwoLevelTour& got, std::mt19937& rng) {
+  const int n = want.size();
+  const int first = static_cast<int>(rng() % n), last = static_cast<int>(rng() % n);
+  want.reverse_run(first, last);
+  got.reverse_run(first, last);
+}
+
 // the same order, read from the same node, in the same direction
 void expect_same_tour(const ArrayTour& want, const TwoLevelTour& got, const std::string& where) {
   const int n = want.size();
@@ -54,9 +62,7 @@ TEST(TwoLevelTour, ReversesExactlyTheRunsAnArrayReverses) {
       std::mt19937 rng(n + 100 * size);
       size_t mark_want = 0, mark_got = 0;
       for (int op = 0; op < 400; ++op) {
-        const int first = static_cast<int>(rng() % n), last = static_cast<int>(rng() % n);
-        want.reverse_run(first, last);
-        got.reverse_run(first, last);
+        reverse_random_run(want, got, rng);
         expect_same_tour(want, got, where + " op " + std::to_string(op));
         if (op == 200) mark_want = want.mark(), mark_got = got.mark();
       }
@@ -76,9 +82,7 @@ TEST(TwoLevelTour, BetweenAgreesWithTheArray) {
   TwoLevelTour got(start, 4);
   std::mt19937 rng(5);
   for (int op = 0; op < 200; ++op) {
-    const int first = static_cast<int>(rng() % n), last = static_cast<int>(rng() % n);
-    want.reverse_run(first, last);
-    got.reverse_run(first, last);
+    reverse_random_run(want, got, rng);
     for (int q = 0; q < 50; ++q) {
       const int a = static_cast<int>(rng() % n), b = static_cast<int>(rng() % n), c = static_cast<int>(rng() % n);
       ASSERT_EQ(got.between(a, b, c), want.between(a, b, c)) << a << " " << b << " " << c << " op " << op;
@@ -117,9 +121,7 @@ TEST(TwoLevelTour, RecentresAndRebuildsDriftedSegmentsWithoutChangingTheTour) {
   TwoLevelTour got(start, 3);
   std::mt19937 rng(19);
   for (int op = 0; op < 20000; ++op) {
-    const int first = static_cast<int>(rng() % n), last = static_cast<int>(rng() % n);
-    want.reverse_run(first, last);
-    got.reverse_run(first, last);
+    reverse_random_run(want, got, rng);
   }
   EXPECT_GT(got.rebuilds(), 0);
   EXPECT_GT(got.recentres(), 0);
