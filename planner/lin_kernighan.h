@@ -75,7 +75,8 @@ struct IteratedLkOptions {
 // from that optimum and each other from its own (the optimum after scattered double bridges and
 // LK); each trial then takes the others' better parts (partition crossover, then
 // their AB-cycles one by one: edge_assembly.h), and the shortest child goes on with the rest,
-// taking the trials' better parts once more at the end
+// taking the trials' better parts once more at the end. Above 2000 nodes one trial kicks, on a
+// two-level list (two_level_tour.h)
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
