@@ -26,7 +26,8 @@ TwoLevelTour::TwoLevelTour(const std::vector<int>& tour, int segment_size)
 void TwoLevelTour::build(const std::vector<int>& tour) {
   const int count = std::max(1, (n_ + segment_size_ - 1) / segment_size_);
   // within one reversal a segment of at most kOversize nominal sizes can take two pieces, each
-  // at most as large as a segment of that size after the first piece: three times the limit
+  // at most as large as a segment of that size after the first piece: it stays within three
+  // times the limit, so a stretch of four always has room after re-centring
   stretch_ = 4 * kOversize * segment_size_;
   buf_.assign(static_cast<size_t>(count) * stretch_, -1);
   segs_.assign(count, Segment{});
