@@ -62,18 +62,13 @@ template <class Tour>
 void scatter_double_bridges(const Problem& problem, Tour& tour, std::mt19937_64& rng, int count,
                             std::vector<int>* ends);
 
-// which long edges long_edge_kick cuts: any four of the tour's 12 longest, or one of those and
-// three of the 6 nearest to it among the 30 longest (the links of neighbouring clusters)
-enum class LongEdgeCuts { AnyOfTheLongest, NearOneAnother };
-
-// Cuts four of the tour's long edges (on an open route the free end is always among the 12
-// longest) and applies the cheapest arrangement over 4 random draws. Between clusters these
-// edges are the links, so this kick reorders whole clusters and moves the free end across the
-// field, which the two kinds above (within about 50 tour positions) cannot. Returns false,
-// changing nothing, when no draw avoids the tied edge; else the cut ends and the change in cost.
+// Cuts four of the tour's 12 longest edges (on an open route the free end is always in that
+// pool) and applies the cheapest arrangement over 4 random draws. Between clusters these edges
+// are the links, so this kick reorders whole clusters and moves the free end across the field,
+// which the two kinds above (within about 50 tour positions) cannot. Returns false, changing
+// nothing, when no draw avoids the tied edge; else the cut ends and the change in cost.
 template <class Tour>
 bool long_edge_kick(const Problem& problem, Tour& tour, std::mt19937_64& rng,
-                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta,
-                    LongEdgeCuts cuts = LongEdgeCuts::AnyOfTheLongest);
+                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta);
 
 }  // namespace romie::planner

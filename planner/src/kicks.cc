@@ -1,7 +1,6 @@
 #include "planner/kicks.h"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 
 namespace romie::planner {
@@ -160,7 +159,7 @@ const ArrayTour& as_array(const TwoLevelTour& tour, std::optional<ArrayTour>& co
 
 template <class Tour>
 bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
-                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta, LongEdgeCuts cuts) {
+                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta) {
   std::optional<ArrayTour> copy;
   const ArrayTour& tour = as_array(real, copy);  // every position is read, in the scan below
   const int n = tour.size();
@@ -175,46 +174,16 @@ bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
     std::swap(positions[0], positions[free_edge]);
     first = 1;
   }
-  auto longer = [&](int a, int b) { return length(a) > length(b); };
-  std::nth_element(positions.begin() + first, positions.begin() + (pool - 1), positions.end(), longer);
-  const bool near = cuts == LongEdgeCuts::NearOneAnother;
-  const int wide = std::min(n, 30);
-  if (near) {  // the 30 longest, longest first: the first `pool` are still the 12 longest
-    std::nth_element(positions.begin() + first, positions.begin() + (wide - 1), positions.end(), longer);
-    std::sort(positions.begin() + first, positions.begin() + wide, longer);
-  }
-  // the shortest distance between two edges' sites, an open route's dummy left out
-  const int dummy = problem.has_dummy() ? problem.size() - 1 : -1;
-  auto gap = [&](int i, int j) {
-    const int e[2] = {tour.at(i), tour.at((i + 1) % n)}, f[2] = {tour.at(j), tour.at((j + 1) % n)};
-    double g = std::numeric_limits<double>::infinity();
-    for (int x : e)
-      for (int y : f)
-        if (x != dummy && y != dummy) g = std::min(g, problem.cost(x, y));
-    return g;
-  };
-  std::vector<std::pair<double, int>> nearest;
+  std::nth_element(positions.begin() + first, positions.begin() + (pool - 1), positions.end(),
+                   [&](int a, int b) { return length(a) > length(b); });
   double best = 1e300;
   int p[4];
   const Arrangement* best_arrangement = nullptr;
   for (int draw = 0; draw < 4; ++draw) {
     int q[4];
-    if (near) {  // one of the 12 longest, then three of the 6 long edges nearest to it
-      q[0] = positions[rng() % static_cast<unsigned>(pool)];
-      nearest.clear();
-      for (int j = 0; j < wide; ++j)
-        if (positions[j] != q[0]) nearest.push_back({gap(q[0], positions[j]), positions[j]});
-      const int k = std::min<int>(6, static_cast<int>(nearest.size()));
-      std::partial_sort(nearest.begin(), nearest.begin() + k, nearest.end());
-      for (int c = 0; c < 3; ++c) {
-        std::swap(nearest[c], nearest[c + static_cast<int>(rng() % static_cast<unsigned>(k - c))]);
-        q[c + 1] = nearest[c].second;
-      }
-    } else {
-      for (int c = 0; c < 4; ++c) {  // four distinct positions of the pool
-        std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(pool - c))]);
-        q[c] = positions[c];
-      }
+    for (int c = 0; c < 4; ++c) {  // four distinct positions of the pool
+      std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(pool - c))]);
+      q[c] = positions[c];
     }
     std::sort(q, q + 4);
     if (cuts_tied_edge(problem, tour, q)) continue;  // only on tiny fields, where the pool is every edge
@@ -240,7 +209,7 @@ bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
   template void spatial_cuts(const Tour&, const std::vector<std::vector<int>>&, std::mt19937_64&, int[4]);   \
   template void scatter_double_bridges(const Problem&, Tour&, std::mt19937_64&, int, std::vector<int>*);     \
   template bool long_edge_kick(const Problem&, Tour&, std::mt19937_64&, const std::vector<Arrangement>&, int[8], \
-                               double*, LongEdgeCuts);
+                               double*);
 ROMIE_KICKS_FOR(ArrayTour)
 ROMIE_KICKS_FOR(TwoLevelTour)
 #undef ROMIE_KICKS_FOR

@@ -277,15 +277,12 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   for (; k < budget && cost > stop_at; ++k) {
     if ((k & 63) == 0 && deadline.passed()) break;
     // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
-    // long edges, and half a period later one at long edges near one another (kicks.h; it put
-    // c1500_40 open seeds 2 and 10 of 10 on the others' tour, 0.89 % shorter)
+    // long edges (kicks.h)
     int p[4], ends[8];
     double delta = 0;
     tour.clear_journal();
     if (k % long_period == long_period - 1) {
       if (!long_edge_kick(problem, tour, rng, arrangements, ends, &delta)) continue;
-    } else if (k % long_period == long_period / 2 - 1) {
-      if (!long_edge_kick(problem, tour, rng, arrangements, ends, &delta, LongEdgeCuts::NearOneAnother)) continue;
     } else {
       if (rng() & 1) spatial_cuts(tour, candidates, rng, p);
       else segment_cuts(n, rng, p);

@@ -133,61 +133,6 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
   expect_long_edge_kicks<TwoLevelTour>(5);
 }
 
-// the nearby form: every cut is one of the 30 longest edges (or the free end), and one cut among
-// the 12 longest has the other three among the 6 long edges nearest to it
-TEST(Kicks, NearbyLongEdgeKickCutsLongEdgesNearOneAnother) {
-  const SiteSet sites = testing::random_planar(300, 12);
-  for (Objective objective : {Objective::Closed, Objective::Open}) {
-    ProblemSpec spec;
-    spec.objective = objective;
-    const Problem problem(sites, spec);
-    const std::vector<int> start = path_cheapest_arc(problem);
-    const int n = problem.size(), dummy = problem.has_dummy() ? n - 1 : -1;
-    using Edge = std::pair<int, int>;
-    auto edge = [](int u, int v) { return Edge{std::min(u, v), std::max(u, v)}; };
-    std::vector<Edge> by_length;
-    for (int i = 0; i < n; ++i)
-      if (!problem.is_fixed(start[i], start[(i + 1) % n])) by_length.push_back(edge(start[i], start[(i + 1) % n]));
-    auto length = [&](const Edge& e) { return e.second == dummy ? 1e300 : problem.cost(e.first, e.second); };
-    std::sort(by_length.begin(), by_length.end(), [&](const Edge& a, const Edge& b) { return length(a) > length(b); });
-    const std::set<Edge> longest12(by_length.begin(), by_length.begin() + 12);
-    const std::vector<Edge> longest30(by_length.begin(), by_length.begin() + 30);
-    auto gap = [&](const Edge& a, const Edge& b) {
-      double g = 1e300;
-      for (int x : {a.first, a.second})
-        for (int y : {b.first, b.second})
-          if (x != dummy && y != dummy) g = std::min(g, problem.cost(x, y));
-      return g;
-    };
-    std::mt19937_64 rng(21);
-    for (int kick = 0; kick < 30; ++kick) {
-      ArrayTour tour(start);
-      int ends[8];
-      double delta = 0;
-      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), ends, &delta,
-                                 LongEdgeCuts::NearOneAnother));
-      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
-      std::vector<Edge> cut;
-      for (int c = 0; c < 4; ++c) cut.push_back(edge(ends[2 * c], ends[2 * c + 1]));
-      for (const Edge& e : cut)
-        EXPECT_TRUE(std::find(longest30.begin(), longest30.end(), e) != longest30.end()) << e.first << "-" << e.second;
-      bool centred = false;
-      for (const Edge& e : cut) {
-        if (!longest12.count(e)) continue;
-        std::vector<double> gaps;
-        for (const Edge& f : longest30)
-          if (f != e) gaps.push_back(gap(e, f));
-        std::sort(gaps.begin(), gaps.end());
-        bool all_near = true;
-        for (const Edge& f : cut)
-          if (f != e) all_near &= gap(e, f) <= gaps[5];
-        centred |= all_near;
-      }
-      EXPECT_TRUE(centred) << "kick " << kick;
-    }
-  }
-}
-
 // scattered double bridges reach across the whole tour, change it only at the ends they report,
 // never cut an open route's tie, and depend on the seed alone
 TEST(Kicks, ScatteredDoubleBridgesChangeTheTourOnlyAtTheirEnds) {
