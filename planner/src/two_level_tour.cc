@@ -87,13 +87,14 @@ void TwoLevelTour::flip(int first, int last) {
     reverse_inside(place_[a].seg, a, b);
     return;
   }
-  if (raw_next(b) == a) {  // the whole tour: it reads backwards
+  const int c = raw_next(b);
+  if (c == a) {  // the whole tour: it reads backwards
     reversed_ = !reversed_;
     return;
   }
-  // reversing the rest of the ring and reading the whole tour backwards gives the same order:
-  // whichever touches fewer segments
-  const int c = raw_next(b), d = raw_prev(a);
+  // reversing the rest of the ring, c .. d, and reading the whole tour backwards gives the same
+  // order: whichever touches fewer segments
+  const int d = raw_prev(a);
   if (span(c, d) < span(a, b)) {
     raw_reverse(c, d);
     reversed_ = !reversed_;

@@ -18,6 +18,21 @@ std::vector<int> lk_optimum(const Problem& p, const std::vector<std::vector<int>
   return tour.nodes();
 }
 
+// iterated LK with `kicks` kicks from the nearest-neighbour tour: a valid tour, shorter than
+// LK's optimum from the same start, and every kick made
+std::vector<int> expect_ilk_improves_on_lk(const Problem& p, SolveContext& c, long kicks) {
+  const auto start = path_cheapest_arc(p);
+  const auto lk_only = lk_optimum(p, c.alpha_candidates(), start);
+  IteratedLkOptions o;
+  o.kicks = kicks;
+  long made = 0;
+  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &made);
+  EXPECT_TRUE(is_valid_tour(p, ilk));
+  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only));
+  EXPECT_EQ(made, kicks);
+  return ilk;
+}
+
 TEST(LinKernighan, GainIsTheTourCostItRemoves) {
   const SiteSet sites = testing::random_planar(300, 5);
   for (Objective o : {Objective::Closed, Objective::Open}) {
@@ -102,15 +117,7 @@ TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   spec.end = 150;
   const Problem p(sites, spec);
   SolveContext c(p);
-  const auto start = path_cheapest_arc(p);
-  const auto lk_only = lk_optimum(p, c.alpha_candidates(), start);
-  IteratedLkOptions o;
-  o.kicks = 2000;
-  long kicks = 0;
-  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
-  EXPECT_TRUE(is_valid_tour(p, ilk));
-  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only));
-  EXPECT_EQ(kicks, 2000);  // the race's six trials and its winner spend the whole budget
+  expect_ilk_improves_on_lk(p, c, 2000);  // the race's trials and its winner spend the whole budget
 }
 
 // above 2000 nodes one trial kicks on a two-level list
@@ -120,16 +127,8 @@ TEST(IteratedLinKernighan, OnMoreThan2000NodesKicksOnATwoLevelList) {
   spec.objective = Objective::Open;
   const Problem p(sites, spec);
   SolveContext c(p);
-  const auto start = path_cheapest_arc(p);
-  const auto lk_only = lk_optimum(p, c.alpha_candidates(), start);
-  IteratedLkOptions o;
-  o.kicks = 300;
-  long kicks = 0;
-  const auto ilk = iterated_lin_kernighan(p, c.alpha_candidates(), start, o, &kicks);
-  EXPECT_TRUE(is_valid_tour(p, ilk));
-  EXPECT_LT(p.tour_cost(ilk), p.tour_cost(lk_only));
-  EXPECT_EQ(kicks, 300);
-  EXPECT_EQ(iterated_lin_kernighan(p, c.alpha_candidates(), start, o, nullptr), ilk);  // deterministic
+  const auto ilk = expect_ilk_improves_on_lk(p, c, 300);
+  EXPECT_EQ(expect_ilk_improves_on_lk(p, c, 300), ilk);  // deterministic
 }
 
 // a tour that meets the proven bound is optimal: with a bound above any tour no kick is made,
