@@ -28,9 +28,11 @@ struct SubtourBoundOptions {
   int max_rounds = 300;
   bool blossoms = true;  // also 2-matching (blossom) inequalities, Padberg & Hong's heuristic
   // tailing off: stop adding cuts once the programme's value rose by less than tail_gain
-  // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve
+  // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve.
+  // At 1e-5 a clustered open route (800 sites in 6 wide clusters) crept up by blossoms at about
+  // 4e-5 a round-set to the round cap, 28 s for a bound 0.12 % higher than 3e-5's in 1.4 s
   int tail_rounds = 8;
-  double tail_gain = 1e-5;
+  double tail_gain = 3e-5;
 };
 
 struct SubtourBoundResult {

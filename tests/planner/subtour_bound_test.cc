@@ -113,6 +113,25 @@ TEST(SubtourBound, ProvesACorridorTourNearlyOptimal) {
   EXPECT_LT(route_lower_bound(p, c.ascent()), 0.97 * length) << "the corridor no longer shows the ascent's weakness";
 }
 
+// 800 sites in 6 wide clusters, open: past its subtour cuts the programme gains a few metres a
+// round from blossoms, steadily, and each re-solve costs more; it must tail off well before the
+// round cap (at 1e-5 over 8 rounds it ran all 300 rounds, 28 s, for a bound 0.12 % higher)
+TEST(SubtourBound, TailsOffBeforeItsRoundCapWhereBlossomsCreep) {
+  const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_800_6.csv");
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  const Problem p(sites, spec);
+  SolveContext c(p);
+  const double best_known = 66782.6;  // the default solver's route, seeds 1 and 3
+  const SubtourBoundOptions options;
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), global_cheapest_arc(p, c), options);
+  EXPECT_TRUE(lp.tailed_off);
+  EXPECT_LT(lp.rounds, options.max_rounds / 2);
+  EXPECT_GT(lp.blossoms, 0);
+  EXPECT_LE(lp.bound, best_known);
+  EXPECT_GE(lp.bound, 0.995 * best_known);
+}
+
 TEST(SubtourBound, StaysValidWhenStoppedAfterOneRound) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const SiteSet sites = testing::random_planar(16, seed);
