@@ -62,13 +62,27 @@ template <class Tour>
 void scatter_double_bridges(const Problem& problem, Tour& tour, std::mt19937_64& rng, int count,
                             std::vector<int>* ends);
 
-// Cuts four of the tour's 12 longest edges (on an open route the free end is always in that
-// pool) and applies the cheapest arrangement over 4 random draws. Between clusters these edges
-// are the links, so this kick reorders whole clusters and moves the free end across the field,
-// which the two kinds above (within about 50 tour positions) cannot. Returns false, changing
-// nothing, when no draw avoids the tied edge; else the cut ends and the change in cost.
+// Cuts four of the tour's longest edges and applies the cheapest arrangement over 4 random draws.
+// Between clusters these edges are the links, so this kick reorders whole clusters and moves the
+// free end across the field, which the two kinds above (within about 50 tour positions) cannot.
+// The pool is the 12 longest edges (on an open route the free end is always among them), unless
+// more than 12 edges are links, longer than kLinkSpacings times the local spacing (`scale`) at
+// both ends: then the pool is that many of the longest (at most kMaxLinkPool), and each draw cuts
+// one of them and three of the kNearbyLinks nearest to it, since a wrong cluster order is fixed
+// among neighbouring clusters. On the Ity sets and uniform fields no edge is a link, so the pool
+// stays 12. Returns false, changing nothing, when no draw avoids the tied edge; else the cut ends
+// and the change in cost.
+constexpr int kLongEdgePool = 12;
+constexpr double kLinkSpacings = 3.0;
+constexpr int kMaxLinkPool = 48;
+constexpr int kNearbyLinks = 6;
 template <class Tour>
 bool long_edge_kick(const Problem& problem, Tour& tour, std::mt19937_64& rng,
-                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta);
+                    const std::vector<Arrangement>& arrangements, const std::vector<double>& scale, int ends[8],
+                    double* delta);
+
+// each node's local spacing for long_edge_kick: its third-cheapest candidate edge to another site
+// (infinite for the dummy and for nodes with fewer than three)
+std::vector<double> local_scales(const Problem& problem, const std::vector<std::vector<int>>& candidates);
 
 }  // namespace romie::planner

@@ -1,6 +1,8 @@
 #include "planner/kicks.h"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <optional>
 
 namespace romie::planner {
@@ -157,16 +159,37 @@ const ArrayTour& as_array(const TwoLevelTour& tour, std::optional<ArrayTour>& co
 
 }  // namespace
 
+std::vector<double> local_scales(const Problem& problem, const std::vector<std::vector<int>>& candidates) {
+  std::vector<double> scale(problem.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> costs;
+  for (int i = 0; i < problem.sites(); ++i) {
+    costs.clear();
+    for (int j : candidates[i])
+      if (j < problem.sites()) costs.push_back(problem.distance(i, j));
+    if (costs.size() < 3) continue;
+    std::nth_element(costs.begin(), costs.begin() + 2, costs.end());
+    scale[i] = costs[2];
+  }
+  return scale;
+}
+
 template <class Tour>
 bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
-                    const std::vector<Arrangement>& arrangements, int ends[8], double* delta) {
+                    const std::vector<Arrangement>& arrangements, const std::vector<double>& scale, int ends[8],
+                    double* delta) {
   std::optional<ArrayTour> copy;
-  const ArrayTour& tour = as_array(real, copy);  // every position is read, in the scan below
+  const ArrayTour& tour = as_array(real, copy);  // every position is read, in the scans below
   const int n = tour.size();
   std::vector<int> positions(n);
   for (int i = 0; i < n; ++i) positions[i] = i;
   auto length = [&](int i) { return problem.cost(tour.at(i), tour.at((i + 1) % n)); };
-  const int pool = std::min(n, 12);
+  int links = 0;
+  for (int i = 0; i < n; ++i) {
+    const int u = tour.at(i), v = tour.at((i + 1) % n);
+    links += length(i) > kLinkSpacings * std::max(scale[u], scale[v]);
+  }
+  const bool many_links = links > kLongEdgePool;
+  const int pool = std::min(n, many_links ? std::min(links, kMaxLinkPool) : kLongEdgePool);
   int first = 0;  // on an open route the dummy's untied edge goes first, the longest after it
   if (problem.has_dummy()) {
     const int d = tour.pos(problem.size() - 1);
@@ -176,14 +199,38 @@ bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
   }
   std::nth_element(positions.begin() + first, positions.begin() + (pool - 1), positions.end(),
                    [&](int a, int b) { return length(a) > length(b); });
+  // an edge's midpoint; the dummy has no position, so its edges take their site's
+  auto midpoint = [&](int i) {
+    int u = tour.at(i), v = tour.at((i + 1) % n);
+    if (u >= problem.sites()) u = v;
+    if (v >= problem.sites()) v = u;
+    return std::array<double, 2>{(problem.x(u) + problem.x(v)) / 2, (problem.y(u) + problem.y(v)) / 2};
+  };
   double best = 1e300;
   int p[4];
   const Arrangement* best_arrangement = nullptr;
   for (int draw = 0; draw < 4; ++draw) {
     int q[4];
-    for (int c = 0; c < 4; ++c) {  // four distinct positions of the pool
-      std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(pool - c))]);
-      q[c] = positions[c];
+    if (many_links) {
+      // the first cut anywhere in the pool, the other three among the kNearbyLinks pool edges
+      // whose midpoints are nearest to its own: links between neighbouring clusters
+      std::swap(positions[0], positions[rng() % static_cast<unsigned>(pool)]);
+      const auto m0 = midpoint(positions[0]);
+      auto away = [&](int i) {
+        const auto m = midpoint(i);
+        return (m[0] - m0[0]) * (m[0] - m0[0]) + (m[1] - m0[1]) * (m[1] - m0[1]);
+      };
+      const int near = std::min(kNearbyLinks, pool - 1);
+      std::partial_sort(positions.begin() + 1, positions.begin() + 1 + near, positions.begin() + pool,
+                        [&](int a, int b) { return away(a) < away(b); });
+      for (int c = 1; c < 4; ++c)
+        std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(near + 1 - c))]);
+      std::copy(positions.begin(), positions.begin() + 4, q);
+    } else {
+      for (int c = 0; c < 4; ++c) {  // four distinct positions of the pool
+        std::swap(positions[c], positions[c + static_cast<int>(rng() % static_cast<unsigned>(pool - c))]);
+        q[c] = positions[c];
+      }
     }
     std::sort(q, q + 4);
     if (cuts_tied_edge(problem, tour, q)) continue;  // only on tiny fields, where the pool is every edge
@@ -208,8 +255,8 @@ bool long_edge_kick(const Problem& problem, Tour& real, std::mt19937_64& rng,
   template void cut_ends(const Tour&, const int[4], int[8]);                                                 \
   template void spatial_cuts(const Tour&, const std::vector<std::vector<int>>&, std::mt19937_64&, int[4]);   \
   template void scatter_double_bridges(const Problem&, Tour&, std::mt19937_64&, int, std::vector<int>*);     \
-  template bool long_edge_kick(const Problem&, Tour&, std::mt19937_64&, const std::vector<Arrangement>&, int[8], \
-                               double*);
+  template bool long_edge_kick(const Problem&, Tour&, std::mt19937_64&, const std::vector<Arrangement>&,             \
+                               const std::vector<double>&, int[8], double*);
 ROMIE_KICKS_FOR(ArrayTour)
 ROMIE_KICKS_FOR(TwoLevelTour)
 #undef ROMIE_KICKS_FOR

@@ -1,12 +1,18 @@
 #include "planner/kicks.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <set>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
 
 #include "planner/construction.h"
+#include "planner/neighbours.h"
+#include "planner/sites.h"
 #include "planner/solver.h"
 #include "test_sites.h"
 #include "test_tours.h"
@@ -102,13 +108,14 @@ void expect_long_edge_kicks(int segment_size) {
     for (int i = 0; i < n; ++i) lengths.push_back(problem.cost(start[i], start[(i + 1) % n]));
     std::sort(lengths.rbegin(), lengths.rend());
     const double twelfth = lengths[11];
+    const std::vector<double> scale(n, 1e300);
     std::mt19937_64 rng(9);
     int free_end_cuts = 0;
     for (int kick = 0; kick < 40; ++kick) {
       Tour tour(start, segment_size);
       int ends[8];
       double delta = 0;
-      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), ends, &delta));
+      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), scale, ends, &delta));
       EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
       const auto before = testing::edge_set(start), after = testing::edge_set(tour.nodes());
       for (int c = 0; c < 4; ++c) {
@@ -131,6 +138,70 @@ void expect_long_edge_kicks(int segment_size) {
 TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
   expect_long_edge_kicks<ArrayTour>(true);
   expect_long_edge_kicks<TwoLevelTour>(5);
+}
+
+// 40 tight clusters: the tour has more links between clusters than the usual pool of 12, and
+// each draw cuts links of neighbouring clusters (one of them, and three of the 6 nearest to it)
+template <class Tour>
+void expect_nearby_link_kicks(int segment_size) {
+  const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1500_40.csv");
+  for (Objective objective : {Objective::Closed, Objective::Open}) {
+    ProblemSpec spec;
+    spec.objective = objective;
+    const Problem problem(sites, spec);
+    const std::vector<int> start = path_cheapest_arc(problem);
+    const std::vector<double> scale = local_scales(problem, nearest_neighbours(problem, 5));
+    const int n = problem.size();
+    auto key = [](int u, int v) { return std::make_pair(std::min(u, v), std::max(u, v)); };
+    std::vector<std::pair<double, std::pair<int, int>>> edges;
+    int links = 0;
+    for (int i = 0; i < n; ++i) {
+      const int u = start[i], v = start[(i + 1) % n];
+      edges.push_back({problem.cost(u, v), key(u, v)});
+      links += problem.cost(u, v) > kLinkSpacings * std::max(scale[u], scale[v]);
+    }
+    ASSERT_GT(links, kLongEdgePool) << "the field should have more links than the usual pool";
+    std::sort(edges.rbegin(), edges.rend());
+    const int pool = std::min(links, kMaxLinkPool);
+    std::map<std::pair<int, int>, std::array<double, 2>> middle;  // the pool's edges, free end included
+    auto add = [&](std::pair<int, int> e) {
+      const int u = e.first, v = e.second < problem.sites() ? e.second : e.first;
+      middle[e] = {(problem.x(u) + problem.x(v)) / 2, (problem.y(u) + problem.y(v)) / 2};
+    };
+    for (int i = 0; i < pool; ++i) add(edges[i].second);
+    if (problem.has_dummy())
+      for (const auto& e : edges)
+        if (e.second.second == n - 1 && !problem.is_fixed(e.second.first, e.second.second)) add(e.second);
+    std::mt19937_64 rng(3);
+    for (int kick = 0; kick < 30; ++kick) {
+      Tour tour(start, segment_size);
+      int ends[8];
+      double delta = 0;
+      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), scale, ends, &delta));
+      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+      std::vector<std::pair<int, int>> cut;
+      for (int c = 0; c < 4; ++c) cut.push_back(key(ends[2 * c], ends[2 * c + 1]));
+      for (const auto& e : cut) ASSERT_EQ(middle.count(e), 1u) << "a cut outside the pool";
+      // some cut has the other three among the kNearbyLinks pool edges nearest to it
+      bool nearby = false;
+      for (const auto& c : cut) {
+        std::vector<std::pair<double, std::pair<int, int>>> by_distance;
+        for (const auto& [e, m] : middle)
+          if (e != c) by_distance.push_back({std::hypot(m[0] - middle[c][0], m[1] - middle[c][1]), e});
+        std::sort(by_distance.begin(), by_distance.end());
+        int among = 0;
+        for (int k = 0; k < kNearbyLinks; ++k)
+          among += std::count(cut.begin(), cut.end(), by_distance[k].second) > 0;
+        nearby = nearby || among == 3;
+      }
+      EXPECT_TRUE(nearby) << "kick " << kick << ", " << to_string(objective);
+    }
+  }
+}
+
+TEST(Kicks, LongEdgeKickCutsNeighbouringLinksWhereClustersAreMany) {
+  expect_nearby_link_kicks<ArrayTour>(true);
+  expect_nearby_link_kicks<TwoLevelTour>(5);
 }
 
 // scattered double bridges reach across the whole tour, change it only at the ends they report,

@@ -298,12 +298,14 @@ TEST(DefaultSolver, FindsWhereTheRouteShouldEnterAndLeaveWideClusters) {
 // 1500 sites in 40 tight clusters (make_fields.py's c1500_40), open. The route's cluster order and
 // where it ends form basins that kicks near one another never leave: when every racing trial
 // started from the same local optimum, 9 seeds of 10 ended 1.9 % above the linear programme's
-// bound (58524.9 m), seed 1 among them. Since each trial starts from its own, seeds 1 and 3 end
-// 0.06 % above it (seed 2 0.95 %). One seed, to keep the sanitizer build's run short
+// bound (58524.9 m), seed 1 among them. Since each trial starts from its own, 8 seeds of 10 end
+// 0.06 % above it, and since the long-edge kick cuts links of neighbouring clusters (kicks.h), so
+// do seeds 2 and 10, which ended 0.95 % above with three links between four clusters in another
+// order. Seed 2, one seed to keep the sanitizer build's run short
 TEST(DefaultSolver, ChoosesTheClusterOrderOfAnOpenRouteOnManyTightClusters) {
   const SiteSet field = load_sites(std::string(ROMIE_DATA_DIR) + "/fields/clustered_1500_40.csv");
   PlanRequest r = request("", Objective::Open);
-  r.options.seed = 1;
+  r.options.seed = 2;
   r.lower_bound = false;
   EXPECT_LE(plan(field, r).length, 58524.9 * 1.001);
 }
