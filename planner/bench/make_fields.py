@@ -18,7 +18,10 @@ The ninth session's fields (ninth_session_fields): uniform u150/u250/u400/v300/v
 clustered c200/c300/k350/k800, grids g225 and h500, corridors corr250 (3 km x 40 m) and w400
 (4 km x 60 m), ring300. The tenth session's (tenth_session_fields): corr10k (10 000 sites in a
 50 km x 200 m strip), g10k (100 x 100 grid at 100 m, 1 m jitter), c5k (40 clusters of 125,
-sigma 300 m, centres in a 20 km square).
+sigma 300 m, centres in a 20 km square). The twelfth session's (twelfth_session_fields), for the
+long-edge kick at neighbouring links: c3k_100 (3000 sites, 100 clusters, sigma 30 m, 15 km
+square), c1200_60, c500_50, c2000_30, c800_20m (20 clusters of sigma 10-100 m) and gc1000 (a
+5 x 5 grid of clusters 1 km apart, 40 sites each, sigma 15 m).
 """
 import math
 import os
@@ -61,6 +64,7 @@ def main():
         write(out, name, [(c[0] + r.gauss(0, sigma), c[1] + r.gauss(0, sigma)) for c in (r.choice(centres) for _ in range(n))])
     ninth_session_fields(out)
     tenth_session_fields(out)
+    twelfth_session_fields(out)
 
 
 def ninth_session_fields(out):
@@ -102,6 +106,25 @@ def tenth_session_fields(out):
     pts = [(c[0] + r.gauss(0, 300), c[1] + r.gauss(0, 300)) for c in centres for _ in range(125)]
     r.shuffle(pts)
     write(out, "c5k", pts)
+
+
+
+def twelfth_session_fields(out):
+    """Fields with many clusters: more links between clusters than the long-edge kick's pool of 12."""
+    r = random.Random(123)
+    centres = [(r.uniform(0, 15000), r.uniform(0, 15000)) for _ in range(100)]
+    write(out, "c3k_100", [(c[0] + r.gauss(0, 30), c[1] + r.gauss(0, 30)) for c in (r.choice(centres) for _ in range(3000))])
+    centres = [(r.uniform(0, 10000), r.uniform(0, 10000)) for _ in range(60)]
+    write(out, "c1200_60", [(c[0] + r.gauss(0, 40), c[1] + r.gauss(0, 40)) for c in (r.choice(centres) for _ in range(1200))])
+    r = random.Random(7)
+    centres = [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(50)]
+    write(out, "c500_50", [(c[0] + r.gauss(0, 20), c[1] + r.gauss(0, 20)) for c in (r.choice(centres) for _ in range(500))])
+    centres = [(r.uniform(0, 10000), r.uniform(0, 10000)) for _ in range(30)]
+    write(out, "c2000_30", [(c[0] + r.gauss(0, 80), c[1] + r.gauss(0, 80)) for c in (r.choice(centres) for _ in range(2000))])
+    centres = [(r.uniform(0, 8000), r.uniform(0, 8000), r.uniform(10, 100)) for _ in range(20)]
+    write(out, "c800_20m", [(c[0] + r.gauss(0, c[2]), c[1] + r.gauss(0, c[2])) for c in (r.choice(centres) for _ in range(800))])
+    write(out, "gc1000", [(1000 * i + r.gauss(0, 15), 1000 * j + r.gauss(0, 15))
+                          for i in range(5) for j in range(5) for _ in range(40)])
 
 
 if __name__ == "__main__":
