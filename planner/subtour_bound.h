@@ -33,6 +33,12 @@ struct SubtourBoundOptions {
   // 4e-5 a round-set to the round cap, 28 s for a bound 0.12 % higher than 3e-5's in 1.4 s
   int tail_rounds = 8;
   double tail_gain = 3e-5;
+  // past late_round rounds a programme still rising by less than late_tail_gain over tail_rounds
+  // rounds is creeping, a cut or two a round: 1500 sites on 15 parallel survey lines, closed, ran
+  // all 300 rounds (25 s of simplex) at 5e-5 to 1.5e-4 per 8. Open corridors rise as slowly but
+  // converge, in up to 190 rounds; every other field measured converges within 120
+  int late_round = 200;
+  double late_tail_gain = 1e-4;
 };
 
 struct SubtourBoundResult {

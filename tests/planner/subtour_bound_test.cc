@@ -132,6 +132,22 @@ TEST(SubtourBound, TailsOffBeforeItsRoundCapWhereBlossomsCreep) {
   EXPECT_GE(lp.bound, 0.995 * best_known);
 }
 
+// 15 parallel survey lines, closed: past round 100 the programme still finds a cut or two a
+// round, each raising it by about 1e-5, and each re-solve costs more. Past late_round it must
+// stop at that pace (without the late rule it ran all 300 rounds here, 25 s of simplex)
+TEST(SubtourBound, StopsCreepingOnParallelSurveyLines) {
+  const SiteSet sites = testing::survey_lines(15, 100, 30.0, 150.0, 0.2, 5);
+  const Problem p(sites, ProblemSpec{});
+  SolveContext c(p);
+  const std::vector<int> tour = global_cheapest_arc(p, c);
+  const SubtourBoundOptions options;
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), tour, options);
+  EXPECT_TRUE(lp.tailed_off);
+  EXPECT_LT(lp.rounds, options.late_round + 60);
+  EXPECT_LE(lp.bound, p.tour_cost(tour));
+  EXPECT_GE(lp.bound, 0.9 * p.tour_cost(tour));
+}
+
 TEST(SubtourBound, StaysValidWhenStoppedAfterOneRound) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const SiteSet sites = testing::random_planar(16, seed);

@@ -47,6 +47,25 @@ inline SiteSet corridor(int n, double length, double width, unsigned seed) {
   return s;
 }
 
+// a soil-sampling survey: `lines` parallel lines `spacing` m apart, `per_line` sites `step` m
+// apart along each, the lines slanted by `slant` m per m; each site jittered by up to 3 m and one
+// in ten left out (sites not sampled), from a seed
+inline SiteSet survey_lines(int lines, int per_line, double step, double spacing, double slant, unsigned seed) {
+  SiteSet s;
+  s.source = "survey";
+  s.kind = CoordinateKind::Planar;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-3.0, 3.0), keep(0.0, 1.0);
+  for (int j = 0; j < lines; ++j)
+    for (int i = 0; i < per_line; ++i) {
+      if (keep(rng) < 0.1) continue;
+      s.a.push_back(i * step + jitter(rng));
+      s.b.push_back(j * spacing + slant * i * step + jitter(rng));
+      s.line.push_back(static_cast<int>(s.a.size()) + 1);
+    }
+  return s;
+}
+
 // n sites evenly on a circle: the optimal closed tour is the polygon
 inline SiteSet circle(int n, double radius = 500.0) {
   SiteSet s;
