@@ -21,7 +21,9 @@ clustered c200/c300/k350/k800, grids g225 and h500, corridors corr250 (3 km x 40
 sigma 300 m, centres in a 20 km square). The twelfth session's (twelfth_session_fields), for the
 long-edge kick at neighbouring links: c3k_100 (3000 sites, 100 clusters, sigma 30 m, 15 km
 square), c1200_60, c500_50, c2000_30, c800_20m (20 clusters of sigma 10-100 m) and gc1000 (a
-5 x 5 grid of clusters 1 km apart, 40 sites each, sigma 15 m).
+5 x 5 grid of clusters 1 km apart, 40 sites each, sigma 15 m); and from one more stream
+lines1000, gridexact400, ringcl600, mixed1000, survey1500 (15 slanted survey lines, one site in
+ten left out) and dense_sparse800, the shapes of its last check.
 """
 import math
 import os
@@ -125,6 +127,18 @@ def twelfth_session_fields(out):
     write(out, "c800_20m", [(c[0] + r.gauss(0, c[2]), c[1] + r.gauss(0, c[2])) for c in (r.choice(centres) for _ in range(800))])
     write(out, "gc1000", [(1000 * i + r.gauss(0, 15), 1000 * j + r.gauss(0, 15))
                           for i in range(5) for j in range(5) for _ in range(40)])
+    r = random.Random(2026)
+    write(out, "lines1000", [(25 * i + r.uniform(-1, 1), 200 * j + r.uniform(-1, 1)) for j in range(20) for i in range(50)])
+    write(out, "gridexact400", [(50.0 * i, 50.0 * j) for i in range(20) for j in range(20)])
+    centres = [(3000 * math.cos(2 * math.pi * k / 12), 3000 * math.sin(2 * math.pi * k / 12)) for k in range(12)]
+    write(out, "ringcl600", [(c[0] + r.gauss(0, 40), c[1] + r.gauss(0, 40)) for c in (r.choice(centres) for _ in range(600))])
+    centres = [(r.uniform(0, 6000), r.uniform(0, 6000)) for _ in range(5)]
+    write(out, "mixed1000", [(r.uniform(0, 6000), r.uniform(0, 6000)) for _ in range(500)] +
+          [(c[0] + r.gauss(0, 50), c[1] + r.gauss(0, 50)) for c in (r.choice(centres) for _ in range(500))])
+    write(out, "survey1500", [(i * 30 + r.gauss(0, 3), j * 150 + 0.2 * i * 30 + r.gauss(0, 3))
+                              for j in range(15) for i in range(100) if r.random() < 0.9][:1500])
+    write(out, "dense_sparse800", [(r.gauss(0, 100), r.gauss(0, 100)) for _ in range(600)] +
+          [(r.uniform(-8000, 8000), r.uniform(-8000, 8000)) for _ in range(200)])
 
 
 if __name__ == "__main__":
