@@ -95,6 +95,19 @@ TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
 }
 
 // as above, on segments of 5 nodes
+// `start` after one long-edge kick, which must be made and cost what it reports; `ends` gets
+// the cut ends (zeros if no kick was made)
+template <class Tour>
+Tour long_edge_kicked(const Problem& problem, const std::vector<int>& start, int segment_size, std::mt19937_64& rng,
+                      const std::vector<double>& scale, int ends[8]) {
+  Tour tour(start, segment_size);
+  std::fill(ends, ends + 8, 0);
+  double delta = 0;
+  EXPECT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), scale, ends, &delta));
+  EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+  return tour;
+}
+
 template <class Tour>
 void expect_long_edge_kicks(int segment_size) {
   const SiteSet sites = testing::random_planar(200, 8);
@@ -112,11 +125,8 @@ void expect_long_edge_kicks(int segment_size) {
     std::mt19937_64 rng(9);
     int free_end_cuts = 0;
     for (int kick = 0; kick < 40; ++kick) {
-      Tour tour(start, segment_size);
       int ends[8];
-      double delta = 0;
-      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), scale, ends, &delta));
-      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+      const Tour tour = long_edge_kicked<Tour>(problem, start, segment_size, rng, scale, ends);
       const auto before = testing::edge_set(start), after = testing::edge_set(tour.nodes());
       for (int c = 0; c < 4; ++c) {
         const int u = ends[2 * c], v = ends[2 * c + 1];
@@ -174,11 +184,8 @@ void expect_nearby_link_kicks(int segment_size) {
         if (e.second.second == n - 1 && !problem.is_fixed(e.second.first, e.second.second)) add(e.second);
     std::mt19937_64 rng(3);
     for (int kick = 0; kick < 30; ++kick) {
-      Tour tour(start, segment_size);
       int ends[8];
-      double delta = 0;
-      ASSERT_TRUE(long_edge_kick(problem, tour, rng, arrangements_replacing_every_cut(), scale, ends, &delta));
-      EXPECT_NEAR(problem.tour_cost(tour.nodes()) - problem.tour_cost(start), delta, 1e-6);
+      long_edge_kicked<Tour>(problem, start, segment_size, rng, scale, ends);
       std::vector<std::pair<int, int>> cut;
       for (int c = 0; c < 4; ++c) cut.push_back(key(ends[2 * c], ends[2 * c + 1]));
       for (const auto& e : cut) ASSERT_EQ(middle.count(e), 1u) << "a cut outside the pool";
