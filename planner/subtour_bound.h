@@ -30,7 +30,7 @@ struct SubtourBoundOptions {
   // tailing off: stop adding cuts once the programme's value rose by less than tail_gain
   // (relative) over tail_rounds rounds; the last cuts each add a few metres at a full re-solve.
   // At 1e-5 a clustered open route (800 sites in 6 wide clusters) crept up by blossoms at about
-  // 4e-5 a round-set to the round cap, 28 s for a bound 0.12 % higher than 3e-5's in 1.4 s
+  // 4e-5 per 8 rounds to the round cap, 28 s for a bound 0.12 % higher than 3e-5's in 1.4 s
   int tail_rounds = 8;
   double tail_gain = 3e-5;
   // past late_round rounds a programme still rising by less than late_tail_gain over tail_rounds

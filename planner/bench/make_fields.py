@@ -110,7 +110,6 @@ def tenth_session_fields(out):
     write(out, "c5k", pts)
 
 
-
 def twelfth_session_fields(out):
     """Fields with many clusters: more links between clusters than the long-edge kick's pool of 12."""
     r = random.Random(123)

@@ -375,9 +375,9 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
     priced_last = false;
     value.push_back(lp.value());
     const size_t tail = static_cast<size_t>(options.tail_rounds);
-    const double gain = tail > 0 && value.size() > tail ? value.back() - value[value.size() - 1 - tail] : 0;
     const double tail_gain = round >= options.late_round ? options.late_tail_gain : options.tail_gain;
-    if (!r.tailed_off && tail > 0 && value.size() > tail && gain < tail_gain * std::abs(value.back()))
+    if (!r.tailed_off && tail > 0 && value.size() > tail &&
+        value.back() - value[value.size() - 1 - tail] < tail_gain * std::abs(value.back()))
       r.tailed_off = true;
     // the cheap separations first; the exact one (a global minimum cut) only when they find nothing
     const std::vector<double> x = lp.values();

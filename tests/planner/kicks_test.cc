@@ -94,7 +94,6 @@ TEST(Kicks, ArrangeMakesTheArrangementAtItsCostAndUndoes) {
   expect_arrangements_made_at_their_cost<TwoLevelTour>(3);
 }
 
-// as above, on segments of 5 nodes
 // `start` after one long-edge kick, which must be made and cost what it reports; `ends` gets
 // the cut ends (zeros if no kick was made)
 template <class Tour>
@@ -108,6 +107,7 @@ Tour long_edge_kicked(const Problem& problem, const std::vector<int>& start, int
   return tour;
 }
 
+// as above, on segments of 5 nodes
 template <class Tour>
 void expect_long_edge_kicks(int segment_size) {
   const SiteSet sites = testing::random_planar(200, 8);
