@@ -23,7 +23,11 @@ long-edge kick at neighbouring links: c3k_100 (3000 sites, 100 clusters, sigma 3
 square), c1200_60, c500_50, c2000_30, c800_20m (20 clusters of sigma 10-100 m) and gc1000 (a
 5 x 5 grid of clusters 1 km apart, 40 sites each, sigma 15 m); and from one more stream
 lines1000, gridexact400, ringcl600, mixed1000, survey1500 (15 slanted survey lines, one site in
-ten left out) and dense_sparse800, the shapes of its last check.
+ten left out) and dense_sparse800, the shapes of its last check. The thirteenth session's
+(thirteenth_session_fields): sampling grids whose lines lie farther apart than their stations,
+with an odd number of lines: ag1000 (25 lines of 40 stations, 25 m x 100 m, exact), agj1000 (the
+same with 3 m jitter), ag1500s (15 slanted lines of 100, 25 m x 120 m, one station in twenty left
+out), ag15x30 (15 lines of 30, 20 m x 60 m) and ag25x20 (25 lines of 20, 25 m x 100 m).
 """
 import math
 import os
@@ -67,6 +71,7 @@ def main():
     ninth_session_fields(out)
     tenth_session_fields(out)
     twelfth_session_fields(out)
+    thirteenth_session_fields(out)
 
 
 def ninth_session_fields(out):
@@ -138,6 +143,17 @@ def twelfth_session_fields(out):
                               for j in range(15) for i in range(100) if r.random() < 0.9][:1500])
     write(out, "dense_sparse800", [(r.gauss(0, 100), r.gauss(0, 100)) for _ in range(600)] +
           [(r.uniform(-8000, 8000), r.uniform(-8000, 8000)) for _ in range(200)])
+
+
+
+def thirteenth_session_fields(out):
+    write(out, "ag1000", [(25.0 * i, 100.0 * j) for j in range(25) for i in range(40)])
+    r = random.Random(17)
+    write(out, "agj1000", [(25.0 * i + r.uniform(-3, 3), 100.0 * j + r.uniform(-3, 3)) for j in range(25) for i in range(40)])
+    write(out, "ag1500s", [(25.0 * i + r.uniform(-2, 2), 120.0 * j + 0.15 * i * 25 + r.uniform(-2, 2))
+                           for j in range(15) for i in range(100) if r.random() > 0.05])
+    write(out, "ag15x30", [(20.0 * i, 60.0 * j) for j in range(15) for i in range(30)])
+    write(out, "ag25x20", [(25.0 * i, 100.0 * j) for j in range(25) for i in range(20)])
 
 
 if __name__ == "__main__":
