@@ -84,6 +84,17 @@ TEST(SitesCsv, EmptyAndShortRows) {
   EXPECT_EQ(csv_error("lat,lon\n6.88\n"), "t.csv:2: expected 2 fields, found 1");
 }
 
+TEST(SitesCsv, RowsWiderThanTheHeaderAreRejected) {
+  // decimal commas would otherwise read as lat 6, lon 88
+  EXPECT_EQ(csv_error("lat,lon\n6,88,-8,10\n6,87,-8,09\n"),
+            "t.csv:2: expected 2 fields, found 4 (decimals take a point, not a comma)");
+  EXPECT_EQ(csv_error("x,y\n1,2\n3,4,5\n"), "t.csv:3: expected 2 fields, found 3 (decimals take a point, not a comma)");
+  // a trailing comma leaves an empty field, which is harmless
+  const SiteSet s = csv("x,y\n1,2,\n3,4, \n");
+  ASSERT_EQ(s.size(), 2);
+  EXPECT_DOUBLE_EQ(s.b[1], 4.0);
+}
+
 TEST(SitesCsv, FewerThanTwoSites) {
   EXPECT_EQ(csv_error("lat,lon\n6.88,-8.10\n"), "t.csv:2: needs at least 2 sites, found 1");
   EXPECT_EQ(csv_error("lat,lon\n"), "t.csv:1: needs at least 2 sites, found 0");
