@@ -46,6 +46,7 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& a) {
   if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
+  if (a.effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
   const planner::SiteSet sites = planner::load_sites(a.sites);
   for (const auto& [x, y] : sites.duplicates)
     std::cerr << "romie plan: warning: " << a.sites << ":" << sites.line[y] << ": site " << y
@@ -99,6 +100,7 @@ int run_bench_plan(const BenchArgs& a) {
   c.metric = planner::parse_metric(a.metric);
   if (a.repeats < 1) throw InputError("--repeats", 0, "must be at least 1");
   if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
+  if (a.effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
   c.repeats = a.repeats;
   c.time_limit_s = a.time_limit;
   c.seed = a.seed;

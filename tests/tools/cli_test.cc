@@ -131,6 +131,8 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
       {"plan " + kIty20 + " --objective loop", "--objective: unknown objective 'loop'"},
       {"plan " + kIty20 + " --out plan.txt", "--out: unknown output type"},
       {"plan " + kIty20 + " --time-limit 0", "--time-limit: must be a positive"},
+      {"plan " + kIty20 + " --effort -5", "--effort: must be 0 (the default) or more"},
+      {"plan " + write_temp("commas.csv", "lat,lon\n6,88,-8,10\n6,87,-8,09\n"), ":2: expected 2 fields, found 4"},
       {"plan " + kIty20 + " --bound lp", "--bound: must be best or ascent, not 'lp'"},
       {"plan", "SITES is required"},
       {"fly", "subcommand"},
