@@ -44,9 +44,14 @@ struct PlanArgs {
   std::string bound = "best";
 };
 
+// the budget options romie plan and romie bench-plan share
+void check_budget(double time_limit, long effort) {
+  if (!(time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
+  if (effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
+}
+
 int run_plan(const PlanArgs& a) {
-  if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
-  if (a.effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
+  check_budget(a.time_limit, a.effort);
   const planner::SiteSet sites = planner::load_sites(a.sites);
   for (const auto& [x, y] : sites.duplicates)
     std::cerr << "romie plan: warning: " << a.sites << ":" << sites.line[y] << ": site " << y
@@ -99,8 +104,7 @@ int run_bench_plan(const BenchArgs& a) {
   else c.objectives = {planner::parse_objective(a.objective)};
   c.metric = planner::parse_metric(a.metric);
   if (a.repeats < 1) throw InputError("--repeats", 0, "must be at least 1");
-  if (!(a.time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
-  if (a.effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
+  check_budget(a.time_limit, a.effort);
   c.repeats = a.repeats;
   c.time_limit_s = a.time_limit;
   c.seed = a.seed;

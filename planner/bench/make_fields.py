@@ -145,7 +145,6 @@ def twelfth_session_fields(out):
           [(r.uniform(-8000, 8000), r.uniform(-8000, 8000)) for _ in range(200)])
 
 
-
 def thirteenth_session_fields(out):
     write(out, "ag1000", [(25.0 * i, 100.0 * j) for j in range(25) for i in range(40)])
     r = random.Random(17)

@@ -124,15 +124,14 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
       columns = cells.size();
       continue;
     }
-    if (cells.size() < columns)
-      throw InputError(name, line, "expected " + std::to_string(columns) + " fields, found " +
-                                       std::to_string(cells.size()));
     // more fields than the header names: with decimal commas ("6,88,-8,10") every value would
     // shift silently into the wrong column. Empty ones (a trailing comma) are harmless
-    for (size_t i = columns; i < cells.size(); ++i)
-      if (!cells[i].empty())
-        throw InputError(name, line, "expected " + std::to_string(columns) + " fields, found " +
-                                         std::to_string(cells.size()) + " (decimals take a point, not a comma)");
+    const bool wider = std::any_of(cells.begin() + static_cast<long>(std::min(columns, cells.size())), cells.end(),
+                                   [](const std::string& c) { return !c.empty(); });
+    if (cells.size() < columns || wider)
+      throw InputError(name, line, "expected " + std::to_string(columns) + " fields, found " +
+                                       std::to_string(cells.size()) +
+                                       (wider ? " (decimals take a point, not a comma)" : ""));
     const double a = parse_number(cells[col_a], name, line, name_a);
     const double b = parse_number(cells[col_b], name, line, name_b);
     if (s.geographic()) {
