@@ -26,6 +26,9 @@ class RowMax {
     return col_[s];
   }
 
+  // the maximum of row s as of the last argmax(s) call, and kept since
+  float max(int s) const { return max_[s]; }
+
   // entry (s, a) now holds v
   void changed(int s, int a, float v) {
     if (stale_[s]) return;

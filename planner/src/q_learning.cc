@@ -151,7 +151,11 @@ class Learner {
       double next = 0;
       if (!left_.items.empty()) {
         const int a_star = row_argmax(t, a);
-        next = q_[twin ? 1 - t : 0][idx(a, a_star)];
+        // reading row a would cost a cache miss per step, and is mostly not needed: one table's
+        // row maximum is kept, and the entries no update writes (the start's column, since the
+        // start is never an action, and the diagonal) stay zero
+        if (!twin) next = row_max_[0].max(a);
+        else if (a_star != a && a_star != p_.start()) next = q_[1 - t][idx(a, a_star)];
       }
       const float qa = q_[t][idx(s, a)];
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)), rank);

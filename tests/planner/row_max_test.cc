@@ -9,8 +9,8 @@
 namespace romie::planner {
 namespace {
 
-// after every change of one entry the kept argmax is the row's first maximum; changes raise and
-// lower entries, the maximum's own among them, and leave ties
+// after every change of one entry the kept argmax is the row's first maximum, and the kept
+// maximum its value; changes raise and lower entries, the maximum's own among them, and leave ties
 TEST(RowMax, StaysTheFirstMaximumOfEveryRowUnderSingleChanges) {
   const int n = 40;
   std::vector<std::vector<float>> table(n, std::vector<float>(n, 0.0f));
@@ -26,6 +26,7 @@ TEST(RowMax, StaysTheFirstMaximumOfEveryRowUnderSingleChanges) {
     const int q = int(rng() % n);
     ASSERT_EQ(rows.argmax(q, table[q].data()), int(std::max_element(table[q].begin(), table[q].end()) - table[q].begin()))
         << "step " << step;
+    ASSERT_EQ(rows.max(q), *std::max_element(table[q].begin(), table[q].end())) << "step " << step;
   }
 }
 
