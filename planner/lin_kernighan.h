@@ -49,6 +49,7 @@ class LinKernighan {
   std::vector<double> cheapest_candidate_;           // per node, its cheapest candidate edge
   bool alternate_chains_;
   int max_depth_ = 10;  // measured on ity_1000: deeper chains cost more time than they return
+  int dummy_;           // an open route's dummy node (its free end's neighbour), or -1
   std::vector<int> queue_;
   size_t head_ = 0;
   std::vector<char> queued_;

@@ -17,7 +17,8 @@ constexpr double kEps = 1e-9;
 
 LinKernighan::LinKernighan(const Problem& problem, const std::vector<std::vector<int>>& candidates,
                            bool alternate_chains)
-    : problem_(problem), candidates_(candidates), alternate_chains_(alternate_chains), queued_(problem.size(), 0) {
+    : problem_(problem), candidates_(candidates), alternate_chains_(alternate_chains),
+      dummy_(problem.has_dummy() ? problem.sites() : -1), queued_(problem.size(), 0) {
   candidate_cost_.resize(candidates.size());
   cheapest_candidate_.assign(candidates.size(), std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < candidates.size(); ++i)
@@ -110,6 +111,11 @@ bool LinKernighan::step(Tour& tour, int level, int t1, int t2, double g) {
     if (g1 <= kEps) continue;
     const int t4 = forward ? tour.prev(t3) : tour.next(t3);
     if (t4 == t2 || t4 == t1 || problem_.is_fixed(t3, t4) || was_added(t3, t4)) continue;
+    // an open route's free end moves at the chain's first level only. The dummy is a candidate
+    // of every site at no cost, so deeper it would pass the gain criterion every time and draw the
+    // chain into flipping the route's tail (seeds 1-20, six open fields, sum of mean gaps 0.168
+    // -> 0.086 %, runs above 0.1 % 11 -> 3, at the budget below)
+    if (level > 1 && (t3 == dummy_ || t4 == dummy_)) continue;
     const double score = g1 + problem_.cost(t3, t4);
     // keep the `breadth` best by score, best first
     int k = count < breadth ? count++ : breadth;
@@ -238,7 +244,8 @@ long default_kicks(const Problem& problem) {
   // 6000 + 4 n up to 2000 nodes and 3 more per node beyond (38 000 at 10 000), keeps 10 000
   // sites inside 30 s in slow phases; more kicks gain little there (3.3x the kicks made a
   // uniform 10 000 0.010 % shorter). Open routes list the dummy everywhere, which makes each
-  // kick dearer and each one more useful: they get two thirds.
+  // kick dearer and each one more useful: they get three fifths (two thirds until LK's chains
+  // kept the dummy to their first level, which made them better at equal time).
   const long n = problem.size();
   long per_node_x100 = 720;
   if (n <= 200) per_node_x100 = 450;
@@ -247,7 +254,7 @@ long default_kicks(const Problem& problem) {
   else if (n <= 1000) per_node_x100 = 1080 - (n - 500) * 360 / 500;
   const long cap = n <= 2000 ? 6000 + 4 * n : 14000 + 3 * (n - 2000);
   const long kicks = std::max<long>(900, std::min<long>(per_node_x100 * n / 100, cap));
-  return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 2 / 3 : kicks;
+  return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 3 / 5 : kicks;
 }
 
 namespace {

@@ -51,6 +51,33 @@ TEST(LinKernighan, GainIsTheTourCostItRemoves) {
   }
 }
 
+// an open route's free end is the dummy's neighbour. LK's chains take the dummy at their first
+// level only, and LK must still move the end (that level and the alternate step can). Twenty
+// sites on a line, 10 m apart, from the start at one end; the route runs out to the middle and
+// doubles back from the far end, the shortest way to end in the middle, so only moving the end
+// shortens it
+TEST(LinKernighan, MovesAnOpenRoutesFreeEnd) {
+  SiteSet sites;
+  sites.source = "line";
+  sites.kind = CoordinateKind::Planar;
+  for (int i = 0; i < 20; ++i) sites.a.push_back(10.0 * i), sites.b.push_back(0.0), sites.line.push_back(i + 2);
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  const Problem p(sites, spec);
+  SolveContext c(p);
+  std::vector<int> order;
+  for (int i = 0; i < 10; ++i) order.push_back(i);
+  for (int i = 19; i >= 10; --i) order.push_back(i);
+  ASSERT_NEAR(p.route_cost(order), 280.0, 1e-9);
+  ArrayTour tour(p.tour_from_order(order));
+  LinKernighan lk(p, c.alpha_candidates());
+  lk.activate_all(tour);
+  lk.optimize(tour);
+  const std::vector<int> route = p.order_from_tour(tour.nodes());
+  EXPECT_NEAR(p.route_cost(route), 190.0, 1e-9);
+  EXPECT_EQ(route.back(), 19);
+}
+
 // LK on a two-level list (segments of 7 nodes, so most moves cross segments) reports as its
 // gain what it removed, and lands as low as on an array. The two are not the same search: an
 // array's 2-opt move reverses the shorter side, the list's the run it is given, and where the
