@@ -113,8 +113,8 @@ bool LinKernighan::step(Tour& tour, int level, int t1, int t2, double g) {
     if (t4 == t2 || t4 == t1 || problem_.is_fixed(t3, t4) || was_added(t3, t4)) continue;
     // an open route's free end moves at the chain's first level only. The dummy is a candidate
     // of every site at no cost, so deeper it would pass the gain criterion every time and draw the
-    // chain into flipping the route's tail (seeds 1-20, six open fields, sum of mean gaps 0.168
-    // -> 0.086 %, runs above 0.1 % 11 -> 3, at the budget below)
+    // chain into flipping the route's tail (seeds 1-20, six open fields, sum of mean gaps 0.160
+    // -> 0.078 %, runs above 0.1 % 10 -> 2, with the budget below)
     if (level > 1 && (t3 == dummy_ || t4 == dummy_)) continue;
     const double score = g1 + problem_.cost(t3, t4);
     // keep the `breadth` best by score, best first
