@@ -146,6 +146,7 @@ def twelfth_session_fields(out):
 
 
 def thirteenth_session_fields(out):
+    """Sampling grids with an odd number of lines, set farther apart than their stations."""
     write(out, "ag1000", [(25.0 * i, 100.0 * j) for j in range(25) for i in range(40)])
     r = random.Random(17)
     write(out, "agj1000", [(25.0 * i + r.uniform(-3, 3), 100.0 * j + r.uniform(-3, 3)) for j in range(25) for i in range(40)])

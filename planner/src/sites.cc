@@ -126,8 +126,8 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
     }
     // more fields than the header names: with decimal commas ("6,88,-8,10") every value would
     // shift silently into the wrong column. Empty ones (a trailing comma) are harmless
-    const bool wider = std::any_of(cells.begin() + static_cast<long>(std::min(columns, cells.size())), cells.end(),
-                                   [](const std::string& c) { return !c.empty(); });
+    const bool wider = cells.size() > columns && std::any_of(cells.begin() + static_cast<long>(columns), cells.end(),
+                                                             [](const std::string& c) { return !c.empty(); });
     if (cells.size() < columns || wider)
       throw InputError(name, line, "expected " + std::to_string(columns) + " fields, found " +
                                        std::to_string(cells.size()) +
