@@ -11,9 +11,10 @@
 namespace romie::planner {
 
 // the wall-clock cap a metaheuristic or learner gets when the request sets none: their default
-// budgets are deterministic counts that finish well inside it up to 1000 sites, and it keeps a
-// tabu search on 10 000 sites (85 ms an iteration, 200 000 iterations) from running 5 hours
-constexpr double kDefaultIterativeTimeLimitS = 60.0;
+// budgets are deterministic counts that finish well inside it up to 1000 sites (the longest,
+// double Q-learning on ity_1000, in about 60 s), and it keeps a tabu search on 10 000 sites
+// (85 ms an iteration, 200 000 iterations) from running 5 hours
+constexpr double kDefaultIterativeTimeLimitS = 150.0;
 
 struct PlanRequest {
   ProblemSpec spec;

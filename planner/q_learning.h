@@ -17,10 +17,11 @@ struct QLearningParams {
   double epsilon = 0.99;
   double epsilon_decay = 0.995;
   double epsilon_min = 0.01;
-  long episodes = 0;  // <= 0: default_episodes(n)
+  long episodes = 0;  // <= 0: default_episodes(n, tables)
 };
 
-long default_episodes(int sites);
+// the training episodes a learner with `tables` Q tables gets on `sites` sites by default
+long default_episodes(int sites, int tables);
 
 // largest site count whose Q table(s) the solver will allocate
 int q_learning_max_sites();

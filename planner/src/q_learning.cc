@@ -198,7 +198,9 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
                                         " sites (this set has " + std::to_string(problem.sites()) + ")");
   Learner learner(problem, twin ? 2 : 1);
   std::mt19937_64 rng(options.seed);
-  const long episodes = options.effort > 0 ? options.effort : params.episodes > 0 ? params.episodes : default_episodes(problem.sites());
+  const long episodes = options.effort > 0     ? options.effort
+                        : params.episodes > 0 ? params.episodes
+                                              : default_episodes(problem.sites(), twin ? 2 : 1);
   EpsilonGreedyCoin coin(params.epsilon, params.epsilon_decay, params.epsilon_min);
   FairCoin table_coin;
   Deadline deadline(options.time_limit_s);
@@ -220,10 +222,13 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
 
 }  // namespace
 
-// every episode updates n of the n x n table's entries, so n-proportional training gives every
+// every episode updates n of an n x n table's entries, so n-proportional training gives every
 // entry about the same number of updates at any size (360 each); 30000 is the floor that
-// reproduces the study's lengths on its 20- and 50-site sets
-long default_episodes(int sites) { return std::max(30000L, 360L * sites); }
+// reproduces the study's lengths on its 20- and 50-site sets. Double Q-learning updates one of
+// its two tables at each step, so it gets twice the episodes for the same training per entry
+// (with as many as Q-learning it ran 6.4 % above the study on ity_1000, as long as Q-learning
+// with half of them)
+long default_episodes(int sites, int tables) { return tables * std::max(30000L, 360L * sites); }
 
 int q_learning_max_sites() { return 5000; }
 

@@ -13,6 +13,7 @@
 #include "planner/lin_kernighan.h"
 #include "planner/plan.h"
 #include "planner/problem.h"
+#include "planner/q_learning.h"
 #include "planner/sites.h"
 #include "test_sites.h"
 
@@ -320,6 +321,18 @@ TEST(QLearning, ReproducesTheStudyOnIty20) {
     EXPECT_EQ(res.units, "deg1e5");
     EXPECT_NEAR(res.length, 11096.2, 0.03 * 11096.2) << name;
   }
+}
+
+// double Q-learning updates one of its two tables per step: by default it trains twice as many
+// episodes, so each entry of each table gets as many updates as Q-learning's one table
+TEST(QLearning, DoubleQLearningTrainsEachTableAsMuchAsQLearningItsOne) {
+  const SiteSet sites = testing::random_planar(100, 4);
+  PlanRequest single = request("Q_LEARNING", Objective::Open), twin = request("DOUBLE_Q_LEARNING", Objective::Open);
+  single.lower_bound = twin.lower_bound = false;
+  const PlanResult q = plan(sites, single), dq = plan(sites, twin);
+  ASSERT_FALSE(q.hit_time_limit || dq.hit_time_limit);
+  EXPECT_EQ(q.iterations, default_episodes(100, 1));
+  EXPECT_EQ(dq.iterations, 2 * q.iterations);
 }
 
 // The study's algorithm written plainly: the greedy choice is a scan of the whole row, and the

@@ -62,7 +62,7 @@ TEST(CliPlan, PrintsTheContractFields) {
 
 TEST(CliPlan, IterativeSolversGetADefaultCapAndSayWhenTheyHitIt) {
   const auto gls = nlohmann::json::parse(romie("plan " + kIty20 + " --solver GLS").out);
-  EXPECT_EQ(gls["time_limit_s"], 60.0);
+  EXPECT_EQ(gls["time_limit_s"], 150.0);
   EXPECT_EQ(gls["hit_time_limit"], false);
   // a tabu walk of a million iterations cannot finish in a tenth of a second
   const Result r = romie("plan " + std::string(ROMIE_DATA_DIR) + "/ity/ity_200.csv --solver TS --effort 1000000 --time-limit 0.1");
