@@ -12,8 +12,16 @@ namespace romie::planner {
 std::vector<std::vector<int>> nearest_neighbours(const Problem& problem, int k);
 
 // the k nearest plus, in each of the four quadrants around a site, its `per_quadrant` nearest;
-// quadrant neighbours keep clustered fields connected across their gaps
+// quadrant neighbours keep clustered fields connected across their gaps. The quadrants leave out
+// their axes: on a grid whose lines run along an axis, a quadrant holding its axis would find
+// only stations of the site's own line, and the diagonals to the next line in one direction only
 std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k, int per_quadrant);
+
+// the share of sites whose 4 nearest sites lie within 10 degrees of one line through the site
+// (`nearest`: at least the 4 nearest of every site, nearest first): 0.5-1 on fields sampled
+// along lines with stations closer together than the lines, at most 0.15 on the scattered,
+// clustered, ring and corridor fields measured (planner/BENCHMARK.md)
+double collinear_share(const Problem& problem, const std::vector<std::vector<int>>& nearest);
 
 // Prim's algorithm on the complete graph of n nodes rooted at 0, O(n^2) without a heap (the right
 // form for a complete graph); returns parent[i] (-1 at the root), and the join order and total

@@ -39,6 +39,15 @@ class Deadline {
   double seconds_;
 };
 
+// A field whose sites mostly have their 4 nearest on one line through them (collinear_share,
+// neighbours.h) is sampled along lines. There a site's 5 alpha-nearest are its own line's
+// stations and the diagonals to one side, while every tour must cross between the lines, and an
+// odd number of lines only through a staircase of diagonals two or more stations across. With 10
+// candidates the default solver gets within 0.1 % on such grids (0.25-0.45 % with 5), at 3-5x
+// the time (planner/BENCHMARK.md, "Line surveys get twice the candidates")
+constexpr double kLineSurveyShare = 0.3;
+constexpr int kAlphaCandidates = 5, kLineSurveyAlphaCandidates = 10;
+
 // structures several solvers share, computed on first use and kept for the next solver
 class SolveContext {
  public:
@@ -51,7 +60,8 @@ class SolveContext {
   const std::vector<std::vector<int>>& nearest_with_dummy();
   const CandidateGraph& candidate_graph();
   const AscentResult& ascent();
-  // 5 alpha-nearest candidates of every node; for an open route every site also lists the dummy
+  // 5 alpha-nearest candidates of every node, 10 on a line survey (kLineSurveyShare); for an
+  // open route every site also lists the dummy
   const std::vector<std::vector<int>>& alpha_candidates();
   bool has_ascent() const { return ascent_.has_value(); }
   // the linear-programme bound (subtour_bound.h), solved on first use from `tour` (its runs seed

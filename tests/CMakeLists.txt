@@ -7,6 +7,7 @@ add_executable(romie_tests
   planner/held_karp_bound_test.cc
   planner/kicks_test.cc
   planner/lin_kernighan_test.cc
+  planner/neighbours_test.cc
   planner/partition_crossover_test.cc
   planner/problem_test.cc
   planner/row_leaders_test.cc

@@ -1,6 +1,7 @@
 #include "planner/neighbours.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -59,7 +60,8 @@ std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k,
       const double d = problem.distance(i, j);
       near.offer(d, j);
       const double dx = problem.x(j) - problem.x(i), dy = problem.y(j) - problem.y(i);
-      quad[(dx >= 0 ? 0 : 1) + (dy >= 0 ? 0 : 2)].offer(d, j);
+      if (dx == 0 || dy == 0) continue;
+      quad[(dx > 0 ? 0 : 1) + (dy > 0 ? 0 : 2)].offer(d, j);
     }
     std::vector<int> list = near.sorted();
     for (auto& q : quad)
@@ -68,6 +70,22 @@ std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k,
     out[i] = std::move(list);
   }
   return out;
+}
+
+double collinear_share(const Problem& problem, const std::vector<std::vector<int>>& nearest) {
+  const int n = problem.sites();
+  if (n < 5) return 0;
+  const double tolerance = 10.0 * M_PI / 180.0;
+  int collinear = 0;
+  for (int i = 0; i < n; ++i) {
+    auto direction = [&](int j) { return std::atan2(problem.y(j) - problem.y(i), problem.x(j) - problem.x(i)); };
+    const double first = direction(nearest[i][0]);
+    bool along = true;
+    // directions count modulo a half turn: the stations on either side lie on the same line
+    for (int r = 1; r < 4; ++r) along = along && std::abs(std::remainder(direction(nearest[i][r]) - first, M_PI)) <= tolerance;
+    collinear += along;
+  }
+  return static_cast<double>(collinear) / n;
 }
 
 std::vector<int> minimum_spanning_tree(const Problem& problem) {

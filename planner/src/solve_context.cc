@@ -44,7 +44,8 @@ const AscentResult& SolveContext::ascent() {
 
 const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
   if (alpha_) return *alpha_;
-  alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), 5);
+  const bool line_survey = problem_.sites() >= 5 && collinear_share(problem_, nearest()) >= kLineSurveyShare;
+  alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), line_survey ? kLineSurveyAlphaCandidates : kAlphaCandidates);
   if (problem_.has_dummy()) {
     // every site may become the free end: with the dummy among its candidates, LK can end the
     // route at any site in one move (measured: 0.19 % -> 0.09 % on ity_500 open, 0.17 % -> 0.07 %

@@ -424,6 +424,20 @@ TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
   EXPECT_THROW(plan(testing::random_planar(5, 1), request("nope", Objective::Closed)), InputError);
 }
 
+// 11 sampling lines of 24 stations, 20 m apart on lines 60 m apart: with an odd number of lines
+// a closed tour must cross between them through a staircase of diagonals, which 5 alpha-nearest
+// candidates do not hold. With the 10 a line survey gets (solver.h), seeds 1-3 end at the best
+// tour of 60 000-kick runs, 6226.594 m; with 5 they ended 0.35-0.5 % above it
+TEST(DefaultSolver, CrossesBetweenTheLinesOfAnOddLineSurveyGrid) {
+  const SiteSet grid = testing::grid_lines(11, 24, 20.0, 60.0);
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    PlanRequest r = request("", Objective::Closed);
+    r.options.seed = seed;
+    r.lower_bound = false;
+    EXPECT_LE(plan(grid, r).length, 6226.594 * 1.001) << "seed " << seed;
+  }
+}
+
 // a thin corridor, where the 1-tree ascent stalls 3-15 % below the tour and its alpha-nearest
 // candidates miss edges between the corridor's two lanes. With the linear programme's support
 // among the candidates the default solver reaches the programme's bound on the closed tour, which

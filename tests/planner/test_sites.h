@@ -66,6 +66,16 @@ inline SiteSet survey_lines(int lines, int per_line, double step, double spacing
   return s;
 }
 
+// a sampling grid on the axes: `lines` lines `spacing` m apart, `per_line` stations `step` m apart
+inline SiteSet grid_lines(int lines, int per_line, double step, double spacing) {
+  SiteSet s;
+  s.source = "grid_" + std::to_string(lines) + "x" + std::to_string(per_line);
+  s.kind = CoordinateKind::Planar;
+  for (int j = 0; j < lines; ++j)
+    for (int i = 0; i < per_line; ++i) s.a.push_back(i * step), s.b.push_back(j * spacing), s.line.push_back(int(s.a.size()) + 1);
+  return s;
+}
+
 // n sites evenly on a circle: the optimal closed tour is the polygon
 inline SiteSet circle(int n, double radius = 500.0) {
   SiteSet s;
