@@ -9,12 +9,13 @@
 
 namespace romie::planner {
 
-// a sparse set of plausible tour edges: quadrant neighbours, the minimum spanning tree, every
-// dummy edge and the tied edge; adjacency holds (node, cost)
+// a sparse set of plausible tour edges: quadrant neighbours (each site's `nearest` nearest and 2
+// per quadrant), the minimum spanning tree, every dummy edge and the tied edge; adjacency holds
+// (node, cost)
 struct CandidateGraph {
   std::vector<std::vector<std::pair<int, double>>> adjacency;
 };
-CandidateGraph build_candidate_graph(const Problem& problem);
+CandidateGraph build_candidate_graph(const Problem& problem, int nearest = 10);
 
 // a minimum 1-tree under penalties pi: a spanning tree plus one more edge at the special node
 struct OneTree {

@@ -42,11 +42,14 @@ class Deadline {
 // A field whose sites mostly have their 4 nearest on one line through them (collinear_share,
 // neighbours.h) is sampled along lines. There a site's 5 alpha-nearest are its own line's
 // stations and the diagonals to one side, while every tour must cross between the lines, and an
-// odd number of lines only through a staircase of diagonals two or more stations across. With 10
-// candidates the default solver gets within 0.1 % on such grids (0.25-0.45 % with 5), at 3-5x
-// the time (planner/BENCHMARK.md, "Line surveys get twice the candidates")
+// odd number of lines only through a staircase of diagonals two or more stations across. So a
+// line survey gets 10 candidates, and the ascent's graph its 16 nearest sites instead of 10,
+// which hold the diagonals two stations across at any orientation of the lines. The default
+// solver then gets within 0.1 % on such grids (0.25-0.5 % before), at 1.2-5x the time
+// (planner/BENCHMARK.md, "Line surveys get twice the candidates")
 constexpr double kLineSurveyShare = 0.3;
 constexpr int kAlphaCandidates = 5, kLineSurveyAlphaCandidates = 10;
+constexpr int kGraphNearest = 10, kLineSurveyGraphNearest = 16;
 
 // structures several solvers share, computed on first use and kept for the next solver
 class SolveContext {
@@ -59,6 +62,8 @@ class SolveContext {
   // own list is the 8 sites farthest from the start (where an open route tends to end)
   const std::vector<std::vector<int>>& nearest_with_dummy();
   const CandidateGraph& candidate_graph();
+  // whether the field is sampled along lines (kLineSurveyShare)
+  bool line_survey();
   const AscentResult& ascent();
   // 5 alpha-nearest candidates of every node, 10 on a line survey (kLineSurveyShare); for an
   // open route every site also lists the dummy
@@ -76,6 +81,7 @@ class SolveContext {
   std::optional<CandidateGraph> graph_;
   std::optional<AscentResult> ascent_;
   std::optional<std::vector<std::vector<int>>> alpha_;
+  std::optional<bool> line_survey_;
   std::optional<SubtourBoundResult> subtour_;
 };
 

@@ -112,11 +112,11 @@ class OneTreeBuilder {
 
 }  // namespace
 
-CandidateGraph build_candidate_graph(const Problem& problem) {
+CandidateGraph build_candidate_graph(const Problem& problem, int nearest) {
   const int n = problem.sites();
   CandidateGraph g;
   g.adjacency.resize(problem.size());
-  const auto near = quadrant_neighbours(problem, 10, 2);
+  const auto near = quadrant_neighbours(problem, nearest, 2);
   for (int i = 0; i < n; ++i)
     for (int j : near[i]) add_edge(g, i, j, problem.cost(i, j));
   const auto mst = minimum_spanning_tree(problem);

@@ -33,8 +33,13 @@ const std::vector<std::vector<int>>& SolveContext::nearest_with_dummy() {
 }
 
 const CandidateGraph& SolveContext::candidate_graph() {
-  if (!graph_) graph_ = build_candidate_graph(problem_);
+  if (!graph_) graph_ = build_candidate_graph(problem_, line_survey() ? kLineSurveyGraphNearest : kGraphNearest);
   return *graph_;
+}
+
+bool SolveContext::line_survey() {
+  if (!line_survey_) line_survey_ = problem_.sites() >= 5 && collinear_share(problem_, nearest()) >= kLineSurveyShare;
+  return *line_survey_;
 }
 
 const AscentResult& SolveContext::ascent() {
@@ -44,8 +49,7 @@ const AscentResult& SolveContext::ascent() {
 
 const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
   if (alpha_) return *alpha_;
-  const bool line_survey = problem_.sites() >= 5 && collinear_share(problem_, nearest()) >= kLineSurveyShare;
-  alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), line_survey ? kLineSurveyAlphaCandidates : kAlphaCandidates);
+  alpha_ = alpha_nearest(problem_, candidate_graph(), ascent(), line_survey() ? kLineSurveyAlphaCandidates : kAlphaCandidates);
   if (problem_.has_dummy()) {
     // every site may become the free end: with the dummy among its candidates, LK can end the
     // route at any site in one move (measured: 0.19 % -> 0.09 % on ity_500 open, 0.17 % -> 0.07 %
