@@ -72,6 +72,7 @@ def main():
     tenth_session_fields(out)
     twelfth_session_fields(out)
     thirteenth_session_fields(out)
+    fifteenth_session_fields(out)
 
 
 def ninth_session_fields(out):
@@ -154,6 +155,17 @@ def thirteenth_session_fields(out):
                            for j in range(15) for i in range(100) if r.random() > 0.05])
     write(out, "ag15x30", [(20.0 * i, 60.0 * j) for j in range(15) for i in range(30)])
     write(out, "ag25x20", [(25.0 * i, 100.0 * j) for j in range(25) for i in range(20)])
+
+
+def fifteenth_session_fields(out):
+    """Sampling grids turned off the axes, as lines come out of geographic input, and a survey
+    grid of 10 000 sites."""
+    def turned(pts, degrees):
+        t = math.radians(degrees)
+        return [(x * math.cos(t) - y * math.sin(t), x * math.sin(t) + y * math.cos(t)) for x, y in pts]
+    write(out, "rot15x30", turned([(20.0 * i, 60.0 * j) for j in range(15) for i in range(30)], 30))
+    write(out, "rot1000", turned([(25.0 * i, 100.0 * j) for j in range(25) for i in range(40)], 17))
+    write(out, "ag10k", [(25.0 * i, 100.0 * j) for j in range(51) for i in range(196)])
 
 
 if __name__ == "__main__":
