@@ -38,7 +38,7 @@ const CandidateGraph& SolveContext::candidate_graph() {
 }
 
 bool SolveContext::line_survey() {
-  if (!line_survey_) line_survey_ = problem_.sites() >= 5 && collinear_share(problem_, nearest()) >= kLineSurveyShare;
+  if (!line_survey_) line_survey_ = collinear_share(problem_, nearest()) >= kLineSurveyShare;
   return *line_survey_;
 }
 
