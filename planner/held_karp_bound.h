@@ -15,7 +15,7 @@ namespace romie::planner {
 struct CandidateGraph {
   std::vector<std::vector<std::pair<int, double>>> adjacency;
 };
-CandidateGraph build_candidate_graph(const Problem& problem, int nearest = 10);
+CandidateGraph build_candidate_graph(const Problem& problem, int nearest);
 
 // a minimum 1-tree under penalties pi: a spanning tree plus one more edge at the special node
 struct OneTree {
