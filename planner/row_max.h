@@ -15,13 +15,15 @@ class RowMax {
   // a table of n x n zeros
   explicit RowMax(int n) : n_(n), col_(n, 0), max_(n, 0.0f), stale_(n, 0) {}
 
-  // first column of row s holding its maximum; `row` is the row's n entries
-  int argmax(int s, const float* row) {
+  // first column of row s holding its maximum; entry(a) gives the row's column a
+  template <class Entry>
+  int argmax(int s, Entry entry) {
     if (stale_[s]) {
       int c = 0;
+      float m = entry(0);
       for (int a = 1; a < n_; ++a)
-        if (row[a] > row[c]) c = a;
-      col_[s] = c, max_[s] = row[c], stale_[s] = 0;
+        if (const float v = entry(a); v > m) c = a, m = v;
+      col_[s] = c, max_[s] = m, stale_[s] = 0;
     }
     return col_[s];
   }

@@ -29,79 +29,101 @@ struct Remaining {
   std::vector<int> slot, items;
 };
 
+constexpr int kBlock = 16;
+
+// first a maximising row[a] + mask[a] over n >= 1 actions, at least one of them admissible (mask
+// 0; the others -inf).
+// One pass keeps the maximum of every block of kBlock actions in block_max (n / kBlock + 1 of
+// them; the last block ends at the row's end and may overlap the one before), then the first
+// block holding the maximum is searched: a second pass over the row cost as much as the first.
+// Built for AVX2 as well as the baseline, picked when the program loads: the sums and maxima are
+// exact, so every build gives the same answers
+__attribute__((target_clones("avx2", "default"))) int masked_argmax(const float* row, const float* mask, int n,
+                                                                     float* block_max) {
+  constexpr float kLow = -std::numeric_limits<float>::infinity();
+  float m = kLow;
+  int lo = 0;
+  if (n < kBlock) {
+    for (int a = 0; a < n; ++a) m = std::max(m, row[a] + mask[a]);
+  } else {
+    const int blocks = (n + kBlock - 1) / kBlock;
+    for (int b = 0; b < blocks; ++b) {
+      const int from = std::min(b * kBlock, n - kBlock);
+      float x = kLow;
+#pragma omp simd reduction(max : x)
+      for (int j = 0; j < kBlock; ++j) x = std::max(x, row[from + j] + mask[from + j]);
+      block_max[b] = x;
+      m = std::max(m, x);
+    }
+    int b = 0;
+    while (block_max[b] != m) ++b;
+    lo = std::min(b * kBlock, n - kBlock);
+  }
+  for (int a = lo; a < n; ++a)
+    if (row[a] + mask[a] == m) return a;
+  return -1;
+}
+
 class Learner {
  public:
   Learner(const Problem& p, int tables)
-      : p_(p), n_(p.sites()), q_(tables, std::vector<float>(size_t(n_) * n_, 0.f)),
+      : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
         sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
-        blocked_(n_, 0.0f) {
+        block_max_(n_ / kBlock + 1), blocked_(n_, 0.0f), open_(n_, 1) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
   // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
-  const float* keys(int s) const { return &(sum_.empty() ? q_[0] : sum_)[idx(s, 0)]; }
+  const float* keys(int s) const { return &(tables_ == 1 ? q_ : sum_)[idx(s, 0)]; }
+  // entry (s, a) of table t; the tables are interleaved, so that a step's reads and writes of
+  // both tables' (s, a) share one cache line
+  float& q(int t, int s, int a) { return q_[idx(s, a) * tables_ + t]; }
   // best admissible action from s; ties go to the lowest index. Looked up among the row's
   // leaders; the whole row is scanned only when every leader has been visited. `rank` gets its
   // place in the row's list (RowLeaders::kUnlisted after a scan), for the update that follows
   int best_action(int s, int* rank) {
-    const auto open = [this](int a) { return blocked_[a] == 0.0f; };
-    int r = greedy_.first_rank(s, open);
-    if (r < 0 && !greedy_.complete(s) && 2 * greedy_.count(s) < greedy_.capacity()) {
-      greedy_.rebuild(s, [row = keys(s)](int c) { return row[c]; });  // thinned out by drops
-      r = greedy_.first_rank(s, open);
+    const int r = greedy_.first_rank(s, [this](int a) { return open_[a]; });
+    *rank = r;
+    return r >= 0 ? greedy_.column(s, r) : best_action_beyond_leaders(s, rank);
+  }
+  // the rest of best_action(), out of line so that the common case stays small: refills a list
+  // thinned out by drops, or else scans the row
+  [[gnu::noinline]] int best_action_beyond_leaders(int s, int* rank) {
+    *rank = RowLeaders::kUnlisted;  // no listed column is admissible
+    if (greedy_.complete(s)) return -1;
+    if (2 * greedy_.count(s) < greedy_.capacity()) {
+      greedy_.rebuild(s, [this, s, row = keys(s)](int c) { return never_open(s, c) ? kClosed : row[c]; });
+      if (const int r = greedy_.first_rank(s, [this](int a) { return open_[a]; }); r >= 0) {
+        *rank = r;
+        return greedy_.column(s, r);
+      }
     }
-    *rank = r >= 0 ? r : RowLeaders::kUnlisted;  // no listed column is admissible
-    if (r >= 0) return greedy_.column(s, r);
-    return greedy_.complete(s) ? -1 : scan_best_action(s);
+    return scan_best_action(s);
   }
-  // the same answer from a masked scan of the whole row, vectorised against a 0/-inf mask
-  int scan_best_action(int s) const {
-    const float* row = keys(s);
-    return first_equal(row, blocked_.data(), masked_max(row, blocked_.data()));
-  }
-  // max over actions of the masked key; 16 running maxima so the vector max units do not wait on
-  // one another (a single accumulator made this loop latency-bound, 80 % of the run time)
-  float masked_max(const float* row, const float* mask) const {
-    constexpr int kLanes = 16;
-    constexpr float kLow = -std::numeric_limits<float>::infinity();
-    float acc[kLanes];
-    for (float& x : acc) x = kLow;
-    int a = 0;
-    for (; a + kLanes <= n_; a += kLanes)
-#pragma omp simd
-      for (int j = 0; j < kLanes; ++j) acc[j] = std::max(acc[j], row[a + j] + mask[a + j]);
-    float m = kLow;
-    for (float x : acc) m = std::max(m, x);
-    for (; a < n_; ++a) m = std::max(m, row[a] + mask[a]);
-    return m;
-  }
-  // the first action whose masked key equals m: blocks of 16 tested at once, then one scanned
-  int first_equal(const float* row, const float* mask, float m) const {
-    constexpr int kBlock = 16;
-    for (int lo = 0; lo < n_; lo += kBlock) {
-      const int hi = std::min(n_, lo + kBlock);
-      int hit = 0;
-#pragma omp simd reduction(| : hit)
-      for (int a = lo; a < hi; ++a) hit |= (row[a] + mask[a] == m);
-      if (!hit) continue;
-      for (int a = lo; a < hi; ++a)
-        if (row[a] + mask[a] == m) return a;
-    }
-    return -1;
-  }
+  // the start and s itself are visited whenever s is the state: they are kept out of row s's
+  // leaders (listed, they took the first two places, since no update ever lowers their zeros)
+  bool never_open(int s, int c) const { return c == s || c == p_.start(); }
+  static constexpr float kClosed = -std::numeric_limits<float>::infinity();
+  // the same answer from a masked scan of the whole row
+  int scan_best_action(int s) { return masked_argmax(keys(s), blocked_.data(), n_, block_max_.data()); }
   // marks a site visited; the path end stays masked until it is the only site left
   void take(int v) {
     left_.remove(v);
-    blocked_[v] = -std::numeric_limits<float>::infinity();
-    if (end_ >= 0) blocked_[end_] = left_.items.size() == 1 && left_.has(end_) ? 0.0f : -std::numeric_limits<float>::infinity();
+    blocked_[v] = kClosed, open_[v] = 0;
+    if (end_ >= 0) {
+      open_[end_] = left_.items.size() == 1 && left_.has(end_);
+      blocked_[end_] = open_[end_] ? 0.0f : kClosed;
+    }
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
-  int row_argmax(int t, int s) { return row_max_[t].argmax(s, &q_[t][idx(s, 0)]); }
+  int row_argmax(int t, int s) {
+    return row_max_[t].argmax(s, [this, t, s](int a) { return q(t, s, a); });
+  }
   // rank: a's place in row s's leader list, as best_action() gave it, or RowLeaders::kUnknown
   void set(int t, int s, int a, float v, int rank) {
-    q_[t][idx(s, a)] = v;
+    q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
-    if (!sum_.empty()) sum_[idx(s, a)] = q_[0][idx(s, a)] + q_[1][idx(s, a)];
+    if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
     greedy_.changed(s, a, keys(s)[a], rank);
   }
   // the end site of a path objective is only admissible last
@@ -122,6 +144,7 @@ class Learner {
   void begin() {
     left_.reset(n_);
     std::fill(blocked_.begin(), blocked_.end(), 0.0f);
+    std::fill(open_.begin(), open_.end(), 1);
     take(p_.start());
   }
 
@@ -155,9 +178,9 @@ class Learner {
         // row maximum is kept, and the entries no update writes (the start's column, since the
         // start is never an action, and the diagonal) stay zero
         if (!twin) next = row_max_[0].max(a);
-        else if (a_star != a && a_star != p_.start()) next = q_[1 - t][idx(a, a_star)];
+        else if (a_star != a && a_star != p_.start()) next = q(1 - t, a, a_star);
       }
-      const float qa = q_[t][idx(s, a)];
+      const float qa = q(t, s, a);
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)), rank);
       s = a;
     }
@@ -183,13 +206,16 @@ class Learner {
   const Problem& p_;
   int n_;
   int end_ = -1;
-  std::vector<std::vector<float>> q_;
+  int tables_;
+  std::vector<float> q_;          // entry (s, a) of table t at (s n + a) tables + t
   std::vector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
   RowLeaders greedy_;             // every row's leading actions under keys()
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
   mutable std::vector<int> scratch_;
+  std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
+  std::vector<unsigned char> open_;  // 1 for an admissible action, 0 otherwise
 };
 
 SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {

@@ -24,7 +24,7 @@ TEST(RowMax, StaysTheFirstMaximumOfEveryRowUnderSingleChanges) {
     row[a] = float(int(rng() % 7) - 4);  // few values, so ties keep occurring; some above zero
     rows.changed(s, a, row[a]);
     const int q = int(rng() % n);
-    ASSERT_EQ(rows.argmax(q, table[q].data()), int(std::max_element(table[q].begin(), table[q].end()) - table[q].begin()))
+    ASSERT_EQ(rows.argmax(q, [&](int a) { return table[q][a]; }), int(std::max_element(table[q].begin(), table[q].end()) - table[q].begin()))
         << "step " << step;
     ASSERT_EQ(rows.max(q), *std::max_element(table[q].begin(), table[q].end())) << "step " << step;
   }
@@ -33,7 +33,7 @@ TEST(RowMax, StaysTheFirstMaximumOfEveryRowUnderSingleChanges) {
 TEST(RowMax, StartsAtColumnZeroOfAZeroTable) {
   RowMax rows(5);
   const std::vector<float> zeros(5, 0.0f);
-  for (int s = 0; s < 5; ++s) EXPECT_EQ(rows.argmax(s, zeros.data()), 0);
+  for (int s = 0; s < 5; ++s) EXPECT_EQ(rows.argmax(s, [&](int a) { return zeros[a]; }), 0);
 }
 
 }  // namespace

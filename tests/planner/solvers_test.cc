@@ -402,18 +402,23 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
 
 // an open route from site 0, and a closed tour from site 70: from there the bootstrap's argmax is
 // not always column 0 (never taken, so always 0), and the kept row maxima must follow it
+// 150 sites: rows longer than their leader lists, scanned in blocks whose last one overlaps; 40:
+// lists that hold the whole row; 12: rows shorter than one block of the scan
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
-  const SiteSet sites = testing::random_planar(150, 5);
-  for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, std::pair{Objective::Closed, 70}})
-    for (bool twin : {false, true}) {
-      PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
-      r.spec.start = start;
-      r.options.effort = 1500;
-      r.options.seed = 3;
-      r.lower_bound = false;
-      const Problem problem(sites, r.spec);
-      EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3)) << r.solver << " from " << start;
-    }
+  for (int n : {150, 40, 12}) {
+    const SiteSet sites = testing::random_planar(n, 5);
+    for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, std::pair{Objective::Closed, n / 2}})
+      for (bool twin : {false, true}) {
+        PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
+        r.spec.start = start;
+        r.options.effort = 1500;
+        r.options.seed = 3;
+        r.lower_bound = false;
+        const Problem problem(sites, r.spec);
+        EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3))
+            << r.solver << " on " << n << " sites from " << start;
+      }
+  }
 }
 
 TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
