@@ -29,35 +29,50 @@ struct Remaining {
   std::vector<int> slot, items;
 };
 
-constexpr int kBlock = 16;
+// the maximum of row[a] + mask[a] over every block of B actions, kept in block_max; n >= B. The
+// last block ends at the row's end and may overlap the one before it. Inlined (as block_of is),
+// so that it takes the instruction set of its caller's build
+template <int B>
+[[gnu::always_inline]] inline float block_maxima(const float* row, const float* mask, int n, float* block_max) {
+  float m = -std::numeric_limits<float>::infinity();
+  for (int b = 0, blocks = (n + B - 1) / B; b < blocks; ++b) {
+    const int from = std::min(b * B, n - B);
+    float x = -std::numeric_limits<float>::infinity();
+#pragma omp simd reduction(max : x)
+    for (int j = 0; j < B; ++j) x = std::max(x, row[from + j] + mask[from + j]);
+    block_max[b] = x;
+    m = std::max(m, x);
+  }
+  return m;
+}
+
+// the first block of B whose maximum is m, as its first action
+template <int B>
+[[gnu::always_inline]] inline int block_of(const float* block_max, int n, float m) {
+  int b = 0;
+  while (block_max[b] != m) ++b;
+  return std::min(b * B, n - B);
+}
 
 // first a maximising row[a] + mask[a] over n >= 1 actions, at least one of them admissible (mask
-// 0; the others -inf).
-// One pass keeps the maximum of every block of kBlock actions in block_max (n / kBlock + 1 of
-// them; the last block ends at the row's end and may overlap the one before), then the first
-// block holding the maximum is searched: a second pass over the row cost as much as the first.
-// Built for AVX2 as well as the baseline, picked when the program loads: the sums and maxima are
-// exact, so every build gives the same answers
+// 0; the others -inf). One pass keeps the maximum of every block of 64 actions in block_max (n /
+// 64 + 1 of them; 16 on rows shorter than 64), then the first block holding the maximum is
+// searched: a second pass over the row cost as much as the first, and blocks of 16 spent most of
+// their time on the maxima's last steps, across the vector. Built for AVX2 as well as the
+// baseline, picked when the program loads: the sums and maxima are exact, so every build gives
+// the same answers
 __attribute__((target_clones("avx2", "default"))) int masked_argmax(const float* row, const float* mask, int n,
                                                                      float* block_max) {
-  constexpr float kLow = -std::numeric_limits<float>::infinity();
-  float m = kLow;
+  float m = -std::numeric_limits<float>::infinity();
   int lo = 0;
-  if (n < kBlock) {
-    for (int a = 0; a < n; ++a) m = std::max(m, row[a] + mask[a]);
+  if (n >= 64) {
+    m = block_maxima<64>(row, mask, n, block_max);
+    lo = block_of<64>(block_max, n, m);
+  } else if (n >= 16) {
+    m = block_maxima<16>(row, mask, n, block_max);
+    lo = block_of<16>(block_max, n, m);
   } else {
-    const int blocks = (n + kBlock - 1) / kBlock;
-    for (int b = 0; b < blocks; ++b) {
-      const int from = std::min(b * kBlock, n - kBlock);
-      float x = kLow;
-#pragma omp simd reduction(max : x)
-      for (int j = 0; j < kBlock; ++j) x = std::max(x, row[from + j] + mask[from + j]);
-      block_max[b] = x;
-      m = std::max(m, x);
-    }
-    int b = 0;
-    while (block_max[b] != m) ++b;
-    lo = std::min(b * kBlock, n - kBlock);
+    for (int a = 0; a < n; ++a) m = std::max(m, row[a] + mask[a]);
   }
   for (int a = lo; a < n; ++a)
     if (row[a] + mask[a] == m) return a;
@@ -69,7 +84,7 @@ class Learner {
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
         sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
-        block_max_(n_ / kBlock + 1), blocked_(n_, 0.0f), open_(n_, 1) {
+        block_max_(n_ / 16 + 1), blocked_(n_, 0.0f), open_(n_, 1) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
   }
 
