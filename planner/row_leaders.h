@@ -22,6 +22,8 @@ class RowLeaders {
   int capacity() const { return k_; }
   int count(int s) const { return count_[s]; }
   int column(int s, int r) const { return col_[idx(s, r)]; }
+  // asks the cache for the head of row s's list, ahead of a lookup
+  void prefetch(int s) const { __builtin_prefetch(&col_[idx(s, 0)]); }
 
   // refills row s from key(column) over all its columns
   template <class Key>

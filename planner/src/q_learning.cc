@@ -130,6 +130,12 @@ class Learner {
       blocked_[end_] = open_[end_] ? 0.0f : kClosed;
     }
   }
+  // asks the cache for what the update of entry (s, a) reads and writes, and for the lookup from a
+  void prefetch(int s, int a) const {
+    __builtin_prefetch(&q_[idx(s, a) * tables_]);
+    if (tables_ > 1) __builtin_prefetch(&sum_[idx(s, a)]);
+    greedy_.prefetch(a);
+  }
   // argmax over the whole row of table t at state s, ties to the lowest index
   int row_argmax(int t, int s) {
     return row_max_[t].argmax(s, [this, t, s](int a) { return q(t, s, a); });
@@ -163,7 +169,22 @@ class Learner {
     take(p_.start());
   }
 
-  // one training episode; returns its route length (in optimisation costs) and leaves the route in `route`
+  // the action from s: epsilon-greedy. `rank` as best_action() gives it, or RowLeaders::kUnknown
+  template <class Rng>
+  int choose(int s, Rng& rng, EpsilonGreedyCoin& coin, int* rank) {
+    *rank = RowLeaders::kUnknown;
+    if (coin.explore(rng)) {
+      const auto& acts = admissible();
+      return acts[rng() % acts.size()];
+    }
+    return best_action(s, rank);
+  }
+
+  // one training episode; returns its route length (in optimisation costs) and leaves the route in
+  // `route`. Each step chooses the next action before it updates the entry of the step just
+  // taken: the choice reads only row a, which the update of row s leaves alone, and it tells
+  // which entries the next update will read, so that they are on their way meanwhile. The random
+  // draws come in the same order as step by step
   template <class Rng>
   double run_episode(Rng& rng, EpsilonGreedyCoin& coin, FairCoin& table_coin, const QLearningParams& prm, bool twin,
                      std::vector<int>& route) {
@@ -171,14 +192,9 @@ class Learner {
     int s = p_.start();
     route.assign(1, s);
     double total = 0;
-    while (!left_.items.empty()) {
-      int a, rank = RowLeaders::kUnknown;
-      if (coin.explore(rng)) {
-        const auto& acts = admissible();
-        a = acts[rng() % acts.size()];
-      } else {
-        a = best_action(s, &rank);
-      }
+    int rank;
+    int a = choose(s, rng, coin, &rank);
+    while (true) {
       const double r = reward(s, a);
       take(a);
       route.push_back(a);
@@ -187,7 +203,10 @@ class Learner {
       // row (the mask applies to choosing actions, not to this max); none at the terminal
       const int t = twin ? table_coin.flip(rng) : 0;
       double next = 0;
+      int next_a = -1, next_rank = RowLeaders::kUnknown;
       if (!left_.items.empty()) {
+        next_a = choose(a, rng, coin, &next_rank);
+        prefetch(a, next_a);
         const int a_star = row_argmax(t, a);
         // reading row a would cost a cache miss per step, and is mostly not needed: one table's
         // row maximum is kept, and the entries no update writes (the start's column, since the
@@ -197,7 +216,8 @@ class Learner {
       }
       const float qa = q(t, s, a);
       set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)), rank);
-      s = a;
+      if (next_a < 0) break;
+      s = a, a = next_a, rank = next_rank;
     }
     return -total;
   }
