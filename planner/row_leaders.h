@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <functional>
 #include <vector>
 
 namespace romie::planner {
@@ -17,7 +20,7 @@ class RowLeaders {
   static constexpr int kLeaders = 64;
 
   RowLeaders(int n, int capacity = kLeaders)
-      : n_(n), k_(std::min(n, capacity)), count_(n, 0), col_(size_t(n) * k_), key_(size_t(n) * k_) {}
+      : n_(n), k_(std::min(n, capacity)), count_(n, 0), col_(size_t(n) * k_), order_(size_t(n) * k_) {}
 
   int capacity() const { return k_; }
   int count(int s) const { return count_[s]; }
@@ -29,11 +32,10 @@ class RowLeaders {
   template <class Key>
   void rebuild(int s, Key key) {
     scratch_.resize(n_);
-    for (int c = 0; c < n_; ++c) scratch_[c] = {key(c), c};
-    auto before = [](const Entry& x, const Entry& y) { return x.key > y.key || (x.key == y.key && x.col < y.col); };
-    std::nth_element(scratch_.begin(), scratch_.begin() + (k_ - 1), scratch_.end(), before);
-    std::sort(scratch_.begin(), scratch_.begin() + k_, before);
-    for (int r = 0; r < k_; ++r) col_[idx(s, r)] = scratch_[r].col, key_[idx(s, r)] = scratch_[r].key;
+    for (int c = 0; c < n_; ++c) scratch_[c] = order(key(c), c);
+    std::nth_element(scratch_.begin(), scratch_.begin() + (k_ - 1), scratch_.end(), std::greater<>());
+    std::sort(scratch_.begin(), scratch_.begin() + k_, std::greater<>());
+    for (int r = 0; r < k_; ++r) place(s, r, scratch_[r]);
     count_[s] = k_;
   }
 
@@ -54,41 +56,52 @@ class RowLeaders {
   // if the caller knows it (from first_rank), kUnlisted if it knows a is not listed
   void changed(int s, int a, float k, int rank = kUnknown) {
     int* c = &col_[idx(s, 0)];
-    float* v = &key_[idx(s, 0)];
+    std::uint64_t* v = &order_[idx(s, 0)];
+    const std::uint64_t x = order(k, a);
     const int m = count_[s];
     int p = rank == kUnlisted ? m : rank;
     if (rank == kUnknown)
       for (p = 0; p < m && c[p] != a;) ++p;
     if (p == m) {  // unlisted: it joins only if it now comes before the last listed column
-      if (m == 0 || !before(k, a, v[m - 1], c[m - 1])) return;
+      if (m == 0 || x < v[m - 1]) return;
       int q = m == k_ ? m - 1 : m;  // a full list loses its last, which stays behind the list
-      for (; q > 0 && before(k, a, v[q - 1], c[q - 1]); --q) c[q] = c[q - 1], v[q] = v[q - 1];
-      c[q] = a, v[q] = k;
+      for (; q > 0 && x > v[q - 1]; --q) c[q] = c[q - 1], v[q] = v[q - 1];
+      c[q] = a, v[q] = x;
       count_[s] = m == k_ ? m : m + 1;
       return;
     }
-    const float old = v[p];
+    const std::uint64_t old = v[p];
     int q = p;
-    for (; q > 0 && before(k, a, v[q - 1], c[q - 1]); --q) c[q] = c[q - 1], v[q] = v[q - 1];
+    for (; q > 0 && x > v[q - 1]; --q) c[q] = c[q - 1], v[q] = v[q - 1];
     if (q == p)
-      for (; q + 1 < m && before(v[q + 1], c[q + 1], k, a); ++q) c[q] = c[q + 1], v[q] = v[q + 1];
-    c[q] = a, v[q] = k;
+      for (; q + 1 < m && v[q + 1] > x; ++q) c[q] = c[q + 1], v[q] = v[q + 1];
+    c[q] = a, v[q] = x;
     // fallen to the last place, a may now come after columns beyond the list: it leaves
-    if (q == m - 1 && k < old && m < n_) count_[s] = m - 1;
+    if (q == m - 1 && x < old && m < n_) count_[s] = m - 1;
   }
 
  private:
-  struct Entry {
-    float key;
-    int col;
-  };
-  static bool before(float ka, int a, float kb, int b) { return ka > kb || (ka == kb && a < b); }
+  // the list's order as one unsigned integer, higher first: the key's bits made to sort as the
+  // float does (negative ones flipped; a zero's sign dropped, as -0 == +0), then the column
+  // reversed, so that ties go to the lower column. One integer comparison instead of three
+  // float and integer ones, with their branches, at each place an entry moves by
+  static std::uint64_t order(float key, int col) {
+    std::uint32_t u;
+    const float k = key + 0.0f;
+    std::memcpy(&u, &k, sizeof u);
+    u = u >> 31 ? ~u : u | 0x80000000u;
+    return std::uint64_t(u) << 32 | ~std::uint32_t(col);
+  }
+  void place(int s, int r, std::uint64_t x) {
+    order_[idx(s, r)] = x;
+    col_[idx(s, r)] = int(~std::uint32_t(x));
+  }
   size_t idx(int s, int r) const { return static_cast<size_t>(s) * k_ + r; }
   int n_, k_;
   std::vector<int> count_;
   std::vector<int> col_;
-  std::vector<float> key_;
-  std::vector<Entry> scratch_;
+  std::vector<std::uint64_t> order_;
+  std::vector<std::uint64_t> scratch_;
 };
 
 }  // namespace romie::planner

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -102,6 +103,25 @@ TEST(RowLeaders, AFallenLastLeaderLeavesRatherThanStandBeforeUnlistedColumns) {
   EXPECT_EQ(lead.count(0), 2);
   EXPECT_EQ(lead.column(0, 0), 4);
   EXPECT_EQ(lead.column(0, 1), 0);
+}
+
+// the order the list keeps is the float order: negative keys below positive ones, -0 tied with
+// +0 (so the lower column first), -inf behind everything, and a key that moves between them moves
+TEST(RowLeaders, OrderKeysAsFloatsCompareAcrossSignsZerosAndInfinity) {
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> row{-inf, -0.0f, -0.5f, 0.0f, 2.0f, -inf, -1e-30f, 1e-30f, -7.0f};
+  RowLeaders lead(9, 9);
+  lead.rebuild(0, [&](int c) { return row[c]; });
+  expect_prefix(lead, 0, row);
+  EXPECT_EQ(lead.column(0, 0), 4);
+  EXPECT_EQ(lead.column(0, 2), 1);  // -0 at column 1 before +0 at column 3
+  EXPECT_EQ(lead.column(0, 3), 3);
+  EXPECT_EQ(lead.column(0, 8), 5);
+  for (const auto& [c, k] : {std::pair{0, -3.0f}, std::pair{3, 1.0f}, std::pair{4, -inf}, std::pair{2, 0.0f}}) {
+    row[c] = k;
+    lead.changed(0, c, k);
+    expect_prefix(lead, 0, row);
+  }
 }
 
 }  // namespace
