@@ -46,12 +46,19 @@ template <int B>
   return m;
 }
 
-// the first block of B whose maximum is m, as its first action
+// the first action whose row[a] + mask[a] is m, in the first block of B whose maximum is m: the
+// block's first match as a minimum over the block, which vectorises (a search that stops at the
+// match does not, and cost more than the maxima)
 template <int B>
-[[gnu::always_inline]] inline int block_of(const float* block_max, int n, float m) {
+[[gnu::always_inline]] inline int first_of(const float* row, const float* mask, const float* block_max, int n,
+                                           float m) {
   int b = 0;
   while (block_max[b] != m) ++b;
-  return std::min(b * B, n - B);
+  const int from = std::min(b * B, n - B);
+  int first = B;
+#pragma omp simd reduction(min : first)
+  for (int j = 0; j < B; ++j) first = std::min(first, row[from + j] + mask[from + j] == m ? j : B);
+  return from + first;
 }
 
 // first a maximising row[a] + mask[a] over n >= 1 actions, at least one of them admissible (mask
@@ -63,18 +70,11 @@ template <int B>
 // the same answers
 __attribute__((target_clones("avx2", "default"))) int masked_argmax(const float* row, const float* mask, int n,
                                                                      float* block_max) {
+  if (n >= 64) return first_of<64>(row, mask, block_max, n, block_maxima<64>(row, mask, n, block_max));
+  if (n >= 16) return first_of<16>(row, mask, block_max, n, block_maxima<16>(row, mask, n, block_max));
   float m = -std::numeric_limits<float>::infinity();
-  int lo = 0;
-  if (n >= 64) {
-    m = block_maxima<64>(row, mask, n, block_max);
-    lo = block_of<64>(block_max, n, m);
-  } else if (n >= 16) {
-    m = block_maxima<16>(row, mask, n, block_max);
-    lo = block_of<16>(block_max, n, m);
-  } else {
-    for (int a = 0; a < n; ++a) m = std::max(m, row[a] + mask[a]);
-  }
-  for (int a = lo; a < n; ++a)
+  for (int a = 0; a < n; ++a) m = std::max(m, row[a] + mask[a]);
+  for (int a = 0; a < n; ++a)
     if (row[a] + mask[a] == m) return a;
   return -1;
 }
