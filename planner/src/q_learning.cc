@@ -86,7 +86,15 @@ class Learner {
         sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
         block_max_(n_ / 16 + 1), blocked_(n_, 0.0f), open_(n_, 1) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
+    // every step's reward is a distance: read from a table where the table stays in a core's
+    // cache (up to 256 sites), computed (a square root) above, where reading it would miss
+    if (size_t(n_) * n_ * sizeof(double) <= kDistanceCache) {
+      dist_.resize(size_t(n_) * n_);
+      for (int s = 0; s < n_; ++s)
+        for (int a = 0; a < n_; ++a) dist_[idx(s, a)] = p.distance(s, a);
+    }
   }
+  static constexpr size_t kDistanceCache = 512 << 10;
 
   // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
   const float* keys(int s) const { return &(tables_ == 1 ? q_ : sum_)[idx(s, 0)]; }
@@ -157,7 +165,7 @@ class Learner {
     return left_.items;
   }
   double reward(int s, int a) const {
-    double r = -p_.distance(s, a);
+    double r = dist_.empty() ? -p_.distance(s, a) : -dist_[idx(s, a)];
     if (p_.objective() == Objective::Closed && left_.items.size() == 1) r -= p_.distance(a, p_.start());
     return r;
   }
@@ -243,6 +251,7 @@ class Learner {
   int end_ = -1;
   int tables_;
   std::vector<float> q_;          // entry (s, a) of table t at (s n + a) tables + t
+  std::vector<double> dist_;  // the distances, where they fit in a core's cache
   std::vector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
   RowLeaders greedy_;             // every row's leading actions under keys()
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
