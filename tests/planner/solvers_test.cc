@@ -404,18 +404,20 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
 // not always column 0 (never taken, so always 0), and the kept row maxima must follow it
 // 150 sites: rows longer than their leader lists, scanned in blocks whose last one overlaps; 40:
 // lists that hold the whole row; 12: rows shorter than one block of the scan
+// 520 sites: rewards computed rather than read from the distance table, and double Q-learning's
+// tables on 2 MB pages; 150, 40, 12: the scan's three paths
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
-  for (int n : {150, 40, 12}) {
+  for (const auto& [n, episodes] : {std::pair{520, 300}, {150, 1500}, {40, 1500}, {12, 1500}}) {
     const SiteSet sites = testing::random_planar(n, 5);
     for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, std::pair{Objective::Closed, n / 2}})
       for (bool twin : {false, true}) {
         PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
         r.spec.start = start;
-        r.options.effort = 1500;
+        r.options.effort = episodes;
         r.options.seed = 3;
         r.lower_bound = false;
         const Problem problem(sites, r.spec);
-        EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, 1500, 3))
+        EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, episodes, 3))
             << r.solver << " on " << n << " sites from " << start;
       }
   }
