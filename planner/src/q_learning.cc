@@ -1,10 +1,10 @@
 #include "planner/q_learning.h"
 
 #include <algorithm>
-#include <limits>
-#include <random>
 #include <cstdlib>
+#include <limits>
 #include <new>
+#include <random>
 
 #include <sys/mman.h>
 
@@ -279,9 +279,9 @@ class Learner {
   int n_;
   int end_ = -1;
   int tables_;
-  HugeVector<float> q_;          // entry (s, a) of table t at (s n + a) tables + t
-  std::vector<double> dist_;  // the distances, where they fit in a core's cache
-  HugeVector<float> sum_;        // double Q-learning: the two tables' sum, which it acts on
+  HugeVector<float> q_;           // entry (s, a) of table t at (s n + a) tables + t
+  std::vector<double> dist_;      // the distances, where they fit in a core's cache
+  HugeVector<float> sum_;         // double Q-learning: the two tables' sum, which it acts on
   RowLeaders greedy_;             // every row's leading actions under keys()
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
