@@ -3,7 +3,9 @@
 // usage; 3 internal error.
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <functional>
@@ -49,6 +51,28 @@ void check_budget(double time_limit, long effort) {
   if (!(time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
   if (effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
 }
+
+// a number option's value must be finite: 1e400 parses as infinity, which the options' own checks
+// would let through (and an unlimited time is the time limit's "not given")
+const CLI::Validator kFinite(
+    [](std::string& v) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      return end != v.c_str() && !std::isfinite(x) ? std::string("must be a finite number, got ") + v : std::string();
+    },
+    "FINITE");
+
+// a seed is a whole number from 0 to 2^64 - 1: the unsigned parse would wrap "-1" round to
+// 2^64 - 1, and clamp larger numbers to it
+const CLI::Validator kSeed(
+    [](std::string& v) {
+      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
+        return "must be a whole number, 0 or more, got " + v;
+      errno = 0;
+      std::strtoull(v.c_str(), nullptr, 10);
+      return errno == ERANGE ? "must be at most 18446744073709551615, got " + v : std::string();
+    },
+    "SEED");
 
 int run_plan(const PlanArgs& a) {
   check_budget(a.time_limit, a.effort);
@@ -136,7 +160,9 @@ int run_world(const WorldArgs& a) {
 }
 
 int run_bench_physics(const tools::PhysicsBenchConfig& c) {
-  if (!(c.sim_seconds > 0)) throw InputError("--seconds", 0, "must be a positive number of simulated seconds");
+  // the cap keeps the step count a long (1e6 s is 1e12 steps at the smallest step)
+  if (!(c.sim_seconds > 0 && c.sim_seconds <= 1e6))
+    throw InputError("--seconds", 0, "must be a positive number of simulated seconds, at most 1e6");
   if (!(c.step_s >= 1e-6 && c.step_s <= 0.1)) throw InputError("--step", 0, "must be in [1e-6, 0.1] seconds");
   if (c.solver_iterations < 1) throw InputError("--solver-iterations", 0, "must be at least 1");
   std::cout << tools::run_physics_bench(c).dump(2) << std::endl;
@@ -192,8 +218,9 @@ int main(int argc, char** argv) {
   p->add_option("--start", plan.start, "start site index (0-based)")->capture_default_str();
   p->add_option("--end", plan.end, "end site index, for --objective path");
   p->add_option("--metric", plan.metric, "geodesic | deg1e5 (the study's Q-learning unit)")->capture_default_str();
-  p->add_option("--time-limit", plan.time_limit, "wall-clock cap in seconds for iterative solvers (metaheuristics and Q-learning: 150 by default)");
-  p->add_option("--seed", plan.seed, "random seed")->capture_default_str();
+  p->add_option("--time-limit", plan.time_limit, "wall-clock cap in seconds for iterative solvers (metaheuristics and Q-learning: 150 by default)")
+      ->check(kFinite);
+  p->add_option("--seed", plan.seed, "random seed")->capture_default_str()->check(kSeed);
   p->add_option("--effort", plan.effort, "solver effort: kicks, moves, penalty rounds or episodes (0: default)");
   p->add_option("--out", plan.out, "also write the answer: .json, .csv waypoints or .geojson LineString");
   p->add_flag("--no-bound", plan.no_bound, "skip the Held-Karp lower bound");
@@ -209,8 +236,8 @@ int main(int argc, char** argv) {
   b->add_option("--objective", bench.objective, "closed | open | path | both")->capture_default_str();
   b->add_option("--metric", bench.metric, "geodesic | deg1e5")->capture_default_str();
   b->add_option("--repeats", bench.repeats, "runs of each seeded solver")->capture_default_str();
-  b->add_option("--time-limit", bench.time_limit, "seconds per run for iterative solvers")->capture_default_str();
-  b->add_option("--seed", bench.seed, "first seed")->capture_default_str();
+  b->add_option("--time-limit", bench.time_limit, "seconds per run for iterative solvers")->capture_default_str()->check(kFinite);
+  b->add_option("--seed", bench.seed, "first seed")->capture_default_str()->check(kSeed);
   b->add_option("--effort", bench.effort, "solver effort for every run (0: each solver's default)");
   b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
   b->add_option("--markdown", bench.markdown, "also write the table to this file");
@@ -227,14 +254,14 @@ int main(int argc, char** argv) {
   auto* r = app.add_subcommand("run", "run a mission scenario headlessly; writes metrics.json, events.jsonl, trajectory.csv, route.geojson");
   r->add_option("SCENARIO", run.scenario, "scenario file (scenarios/*.yaml)")->required();
   r->add_option("--out", run.out, "run directory (default: out/<scenario name>)");
-  r->add_option("--seed", run.seed, "random seed (default: the scenario's)");
+  r->add_option("--seed", run.seed, "random seed (default: the scenario's)")->check(kSeed);
   r->add_flag("--no-render", run.no_render, "write no rendered frames");
 
   tools::PhysicsBenchConfig physics;
   auto* bp = app.add_subcommand("bench-physics", "physics steps per wall second, robot driving through a world (prints JSON)");
   bp->add_option("--world", physics.world, "world file")->capture_default_str();
   bp->add_option("--robot", physics.robot, "robot parameter file")->capture_default_str();
-  bp->add_option("--seconds", physics.sim_seconds, "simulated seconds to drive")->capture_default_str();
+  bp->add_option("--seconds", physics.sim_seconds, "simulated seconds to drive")->capture_default_str()->check(kFinite);
   bp->add_option("--step", physics.step_s, "physics step (s)")->capture_default_str();
   bp->add_option("--solver-iterations", physics.solver_iterations, "Bullet solver iterations per step")->capture_default_str();
 
