@@ -25,10 +25,11 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-// rows of a small CSV with a header, as maps; empty when the file is absent
-std::vector<std::map<std::string, std::string>> read_table(const std::string& path) {
+// rows of a small CSV with a header, as maps; empty when the file is absent, unless `required`
+std::vector<std::map<std::string, std::string>> read_table(const std::string& path, bool required) {
   std::vector<std::map<std::string, std::string>> rows;
   std::ifstream in(path);
+  if (!in && required) throw InputError(path, 0, "cannot open file (--reference)");
   if (!in) return rows;
   std::string line;
   std::getline(in, line);
@@ -77,8 +78,10 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
     const planner::SiteSet sites = planner::load_sites(path);
     const std::string stem = fs::path(path).stem().string();
     const std::string dir = fs::path(path).parent_path().string();
-    const auto reference = read_table(config.reference.empty() ? (fs::path(dir) / "reference.csv").string() : config.reference);
-    const auto study = read_table((fs::path(dir) / "study_results.csv").string());
+    // the default, beside the dataset, may be absent (the gap is then to the bound); one named may not
+    const auto reference = config.reference.empty() ? read_table((fs::path(dir) / "reference.csv").string(), false)
+                                                    : read_table(config.reference, true);
+    const auto study = read_table((fs::path(dir) / "study_results.csv").string(), false);
     for (const auto objective : config.objectives) {
       planner::PlanRequest base;
       base.spec.objective = objective;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -71,6 +72,20 @@ void write_file_atomically(const std::string& path, const std::string& text, con
     std::remove(tmp.c_str());
     throw InputError(option, 0, "cannot write " + path);
   }
+}
+
+void check_output_folder(const std::string& path, const std::string& option) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code error;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, error))
+    throw InputError(option, 0, "cannot write " + path + ": no folder " + folder.string());
+}
+
+void check_plan_output(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != ".json" && ext != ".csv" && ext != ".geojson")
+    throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
+  check_output_folder(path, "--out");
 }
 
 void write_plan(const std::string& path, const planner::PlanResult& r, const planner::SiteSet& sites,

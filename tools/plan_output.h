@@ -20,4 +20,11 @@ void write_plan(const std::string& path, const planner::PlanResult& r, const pla
 // writes `text` to `path` atomically (temporary file, then rename)
 void write_file_atomically(const std::string& path, const std::string& text, const std::string& option);
 
+// throws InputError naming `option` unless the folder `path` would be written in exists: checked
+// before the work whose answer it is to hold, not after
+void check_output_folder(const std::string& path, const std::string& option);
+
+// check_output_folder for --out, and its extension one write_plan knows
+void check_plan_output(const std::string& path);
+
 }  // namespace romie::tools

@@ -76,6 +76,7 @@ const CLI::Validator kSeed(
 
 int run_plan(const PlanArgs& a) {
   check_budget(a.time_limit, a.effort);
+  if (!a.out.empty()) tools::check_plan_output(a.out);
   const planner::SiteSet sites = planner::load_sites(a.sites);
   for (const auto& [x, y] : sites.duplicates)
     std::cerr << "romie plan: warning: " << a.sites << ":" << sites.line[y] << ": site " << y
@@ -123,6 +124,8 @@ int run_bench_plan(const BenchArgs& a) {
       }
     }
   }
+  if (!a.solvers.empty() && c.solvers.empty()) throw InputError("--solvers", 0, "names no solver: '" + a.solvers + "'");
+  if (!a.markdown.empty()) tools::check_output_folder(a.markdown, "--markdown");
   c.objectives.clear();
   if (a.objective == "both") c.objectives = {planner::Objective::Closed, planner::Objective::Open};
   else c.objectives = {planner::parse_objective(a.objective)};

@@ -139,6 +139,9 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
       {"bench-plan " + kIty20 + " --time-limit inf", "--time-limit: must be a finite number, got inf"},
       {"run scenarios/none.yaml --seed -3", "--seed: must be a whole number, 0 or more, got -3"},
       {"bench-physics --seconds 1e300", "--seconds: must be a positive number of simulated seconds, at most 1e6"},
+      {"bench-plan " + kIty20 + " --solvers ,", "--solvers: names no solver"},
+      {"bench-plan " + kIty20 + " --solvers PCA --reference /no/such/reference.csv",
+       "/no/such/reference.csv: cannot open file (--reference)"},
       {"plan " + write_temp("commas.csv", "lat,lon\n6,88,-8,10\n6,87,-8,09\n"), ":2: expected 2 fields, found 4"},
       {"plan " + kIty20 + " --bound lp", "--bound: must be best or ascent, not 'lp'"},
       {"plan", "SITES is required"},
@@ -150,6 +153,19 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
+}
+
+// an answer that could not be written is refused before the work, not after it
+TEST(CliPlan, UnwritableOutputsAreRefusedBeforeTheWork) {
+  const Result plan = romie("plan " + kIty20 + " --solver QL --out /no/such/folder/route.json");
+  EXPECT_EQ(plan.code, 2);
+  EXPECT_NE(plan.err.find("--out: cannot write /no/such/folder/route.json: no folder /no/such/folder"), std::string::npos)
+      << plan.err;
+  const Result bench = romie("bench-plan " + kIty20 + " --solvers PCA --markdown /no/such/folder/table.md");
+  EXPECT_EQ(bench.code, 2);
+  EXPECT_NE(bench.err.find("--markdown: cannot write /no/such/folder/table.md"), std::string::npos) << bench.err;
+  EXPECT_EQ(bench.err.find("bench-plan: ity_20"), std::string::npos) << "ran before refusing:\n" << bench.err;
+  EXPECT_TRUE(bench.out.empty());
 }
 
 TEST(CliPlan, DuplicatesAreAllowedButReported) {
