@@ -25,11 +25,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-// rows of a small CSV with a header, as maps; empty when the file is absent, unless `required`
-std::vector<std::map<std::string, std::string>> read_table(const std::string& path, bool required) {
+// rows of a small CSV with a header, as maps; empty when the file is absent, unless an option
+// named it (`option`, else null), which is bad input
+std::vector<std::map<std::string, std::string>> read_table(const std::string& path, const char* option) {
   std::vector<std::map<std::string, std::string>> rows;
   std::ifstream in(path);
-  if (!in && required) throw InputError(path, 0, "cannot open file (--reference)");
+  if (!in && option) throw InputError(path, 0, std::string("cannot open file (") + option + ")");
   if (!in) return rows;
   std::string line;
   std::getline(in, line);
@@ -79,9 +80,9 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
     const std::string stem = fs::path(path).stem().string();
     const std::string dir = fs::path(path).parent_path().string();
     // the default, beside the dataset, may be absent (the gap is then to the bound); one named may not
-    const auto reference = config.reference.empty() ? read_table((fs::path(dir) / "reference.csv").string(), false)
-                                                    : read_table(config.reference, true);
-    const auto study = read_table((fs::path(dir) / "study_results.csv").string(), false);
+    const auto reference = config.reference.empty() ? read_table((fs::path(dir) / "reference.csv").string(), nullptr)
+                                                    : read_table(config.reference, "--reference");
+    const auto study = read_table((fs::path(dir) / "study_results.csv").string(), nullptr);
     for (const auto objective : config.objectives) {
       planner::PlanRequest base;
       base.spec.objective = objective;

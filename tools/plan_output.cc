@@ -22,6 +22,15 @@ std::string extension(const std::string& path) {
   return e;
 }
 
+// the checks of --out that need no answer: a type write_plan knows, and GeoJSON only for lat,lon
+void check_plan_type(const std::string& path, bool geographic) {
+  const std::string ext = extension(path);
+  if (ext != ".json" && ext != ".csv" && ext != ".geojson")
+    throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
+  if (ext == ".geojson" && !geographic)
+    throw InputError("--out", 0, "GeoJSON needs lat,lon sites; write .json or .csv for x,y sites");
+}
+
 }  // namespace
 
 nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet& sites, std::uint64_t seed) {
@@ -81,19 +90,18 @@ void check_output_folder(const std::string& path, const std::string& option) {
     throw InputError(option, 0, "cannot write " + path + ": no folder " + folder.string());
 }
 
-void check_plan_output(const std::string& path) {
-  const std::string ext = extension(path);
-  if (ext != ".json" && ext != ".csv" && ext != ".geojson")
-    throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
+void check_plan_output(const std::string& path, bool geographic) {
+  check_plan_type(path, geographic);
   check_output_folder(path, "--out");
 }
 
 void write_plan(const std::string& path, const planner::PlanResult& r, const planner::SiteSet& sites,
                 const nlohmann::json& answer) {
+  const bool geo = sites.geographic();
+  check_plan_type(path, geo);
   const std::string ext = extension(path);
   std::ostringstream text;
   text << std::setprecision(10);
-  const bool geo = sites.geographic();
   if (ext == ".json") {
     text << answer.dump(2) << "\n";
   } else if (ext == ".csv") {
@@ -101,8 +109,7 @@ void write_plan(const std::string& path, const planner::PlanResult& r, const pla
     std::vector<int> seq = r.order;
     if (r.objective == planner::Objective::Closed) seq.push_back(r.order.front());
     for (size_t k = 0; k < seq.size(); ++k) text << k << "," << seq[k] << "," << sites.a[seq[k]] << "," << sites.b[seq[k]] << "\n";
-  } else if (ext == ".geojson") {
-    if (!geo) throw InputError("--out", 0, "GeoJSON needs lat,lon sites; write .json or .csv for x,y sites");
+  } else {  // .geojson
     nlohmann::json coords = nlohmann::json::array();
     std::vector<int> seq = r.order;
     if (r.objective == planner::Objective::Closed) seq.push_back(r.order.front());
@@ -114,8 +121,6 @@ void write_plan(const std::string& path, const planner::PlanResult& r, const pla
                                         {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
                                         {"properties", props}}}}};
     text << fc.dump(2) << "\n";
-  } else {
-    throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
   }
   write_file_atomically(path, text.str(), "--out");
 }

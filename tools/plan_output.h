@@ -24,7 +24,8 @@ void write_file_atomically(const std::string& path, const std::string& text, con
 // before the work whose answer it is to hold, not after
 void check_output_folder(const std::string& path, const std::string& option);
 
-// check_output_folder for --out, and its extension one write_plan knows
-void check_plan_output(const std::string& path);
+// what write_plan would refuse, checked before the solve: the folder, a type it knows (.json,
+// .csv, .geojson), and GeoJSON only for lat,lon sites
+void check_plan_output(const std::string& path, bool geographic);
 
 }  // namespace romie::tools

@@ -76,8 +76,8 @@ const CLI::Validator kSeed(
 
 int run_plan(const PlanArgs& a) {
   check_budget(a.time_limit, a.effort);
-  if (!a.out.empty()) tools::check_plan_output(a.out);
   const planner::SiteSet sites = planner::load_sites(a.sites);
+  if (!a.out.empty()) tools::check_plan_output(a.out, sites.geographic());
   for (const auto& [x, y] : sites.duplicates)
     std::cerr << "romie plan: warning: " << a.sites << ":" << sites.line[y] << ": site " << y
               << " repeats site " << x << " (line " << sites.line[x] << ")\n";
@@ -264,7 +264,7 @@ int main(int argc, char** argv) {
   auto* bp = app.add_subcommand("bench-physics", "physics steps per wall second, robot driving through a world (prints JSON)");
   bp->add_option("--world", physics.world, "world file")->capture_default_str();
   bp->add_option("--robot", physics.robot, "robot parameter file")->capture_default_str();
-  bp->add_option("--seconds", physics.sim_seconds, "simulated seconds to drive")->capture_default_str()->check(kFinite);
+  bp->add_option("--seconds", physics.sim_seconds, "simulated seconds to drive")->capture_default_str();
   bp->add_option("--step", physics.step_s, "physics step (s)")->capture_default_str();
   bp->add_option("--solver-iterations", physics.solver_iterations, "Bullet solver iterations per step")->capture_default_str();
 

@@ -28,10 +28,15 @@ struct HugePageAllocator {
   HugePageAllocator(const HugePageAllocator<U>&) {}
   static constexpr size_t kPage = size_t(2) << 20;
   T* allocate(size_t n) {
-    const size_t bytes = (n * sizeof(T) + kPage - 1) / kPage * kPage;
-    void* p = n * sizeof(T) < kPage ? std::malloc(n * sizeof(T)) : std::aligned_alloc(kPage, bytes);
+    const size_t bytes = n * sizeof(T);
+    if (bytes < kPage) {
+      if (void* p = std::malloc(bytes)) return static_cast<T*>(p);
+      throw std::bad_alloc();
+    }
+    const size_t pages = (bytes + kPage - 1) / kPage * kPage;  // aligned_alloc needs a multiple
+    void* p = std::aligned_alloc(kPage, pages);
     if (!p) throw std::bad_alloc();
-    if (n * sizeof(T) >= kPage) madvise(p, bytes, MADV_HUGEPAGE);  // advice only: else small pages
+    madvise(p, pages, MADV_HUGEPAGE);  // advice only: without it the pages are small
     return static_cast<T*>(p);
   }
   void deallocate(T* p, size_t) { std::free(p); }

@@ -161,6 +161,10 @@ TEST(CliPlan, UnwritableOutputsAreRefusedBeforeTheWork) {
   EXPECT_EQ(plan.code, 2);
   EXPECT_NE(plan.err.find("--out: cannot write /no/such/folder/route.json: no folder /no/such/folder"), std::string::npos)
       << plan.err;
+  const Result xy = romie("plan " + write_temp("xy.csv", "x,y\n0,0\n100,0\n0,100\n") + " --out route.geojson");
+  EXPECT_EQ(xy.code, 2);
+  EXPECT_NE(xy.err.find("--out: GeoJSON needs lat,lon sites"), std::string::npos) << xy.err;
+  EXPECT_TRUE(xy.out.empty());
   const Result bench = romie("bench-plan " + kIty20 + " --solvers PCA --markdown /no/such/folder/table.md");
   EXPECT_EQ(bench.code, 2);
   EXPECT_NE(bench.err.find("--markdown: cannot write /no/such/folder/table.md"), std::string::npos) << bench.err;
