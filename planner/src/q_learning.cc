@@ -182,8 +182,12 @@ class Learner {
   int row_argmax(int t, int s) {
     return row_max_[t].argmax(s, [this, t, s](int a) { return q(t, s, a); });
   }
-  // rank: a's place in row s's leader list, as best_action() gave it, or RowLeaders::kUnknown
+  // rank: a's place in row s's leader list, as best_action() gave it, or RowLeaders::kUnknown.
+  // Most updates leave the entry as it was: an entry taken often has settled where its update
+  // rounds back to itself (79 % of updates at 100 sites, 92 % at 1000), and then the kept
+  // maxima, the sum and the leaders need no work
   void set(int t, int s, int a, float v, int rank) {
+    if (v == q(t, s, a)) return;
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
