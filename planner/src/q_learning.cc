@@ -172,10 +172,11 @@ class Learner {
       blocked_[end_] = open_[end_] ? 0.0f : kClosed;
     }
   }
-  // asks the cache for what the update of entry (s, a) reads and writes, and for the lookup from a
+  // asks the cache for what the update of entry (s, a) reads, and for the lookup from a. Not for
+  // double Q-learning's sum, which only an update that changes the entry writes (one in ten at
+  // 500 sites): fetched every step, it crowded the cache for nothing
   void prefetch(int s, int a) const {
     __builtin_prefetch(&q_[idx(s, a) * tables_]);
-    if (tables_ > 1) __builtin_prefetch(&sum_[idx(s, a)]);
     greedy_.prefetch(a);
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
