@@ -2,6 +2,7 @@
 // candidate sets built from the same penalties (Helsgaun 2000): build once, use twice.
 #pragma once
 
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -34,6 +35,8 @@ OneTree one_tree(const Problem& problem, const std::vector<double>& pi);
 struct AscentOptions {
   int max_iterations = 1500;  // enough for every set up to 2000 sites; caps the cost on larger ones
   int max_initial_period = 400;
+  // wall-clock cap on the iterations (the best penalties so far are kept; the bound stays proven)
+  double time_limit_s = std::numeric_limits<double>::infinity();
 };
 
 struct AscentResult {
@@ -42,6 +45,7 @@ struct AscentResult {
   double bound = 0;        // proven lower bound on Problem::tour_cost of any tour
   bool tree_is_tour = false;
   int iterations = 0;
+  bool hit_time_limit = false;  // stopped by AscentOptions::time_limit_s
 };
 
 // subgradient ascent on the candidate graph with the step schedule of LKH; the returned bound is

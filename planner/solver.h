@@ -65,6 +65,8 @@ class SolveContext {
   // whether the field is sampled along lines (kLineSurveyShare)
   bool line_survey();
   const AscentResult& ascent();
+  // a wall-clock cap for the ascent, if it has not run yet (a solver's time limit covers it)
+  void set_ascent_time_limit(double seconds) { ascent_time_limit_s_ = seconds; }
   // 5 alpha-nearest candidates of every node, 10 on a line survey (kLineSurveyShare); for an
   // open route every site also lists the dummy
   const std::vector<std::vector<int>>& alpha_candidates();
@@ -80,6 +82,7 @@ class SolveContext {
   std::optional<std::vector<std::vector<int>>> nearest_with_dummy_;
   std::optional<CandidateGraph> graph_;
   std::optional<AscentResult> ascent_;
+  double ascent_time_limit_s_ = std::numeric_limits<double>::infinity();
   std::optional<std::vector<std::vector<int>>> alpha_;
   std::optional<bool> line_survey_;
   std::optional<SubtourBoundResult> subtour_;

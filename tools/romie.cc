@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   p->add_option("--start", plan.start, "start site index (0-based)")->capture_default_str();
   p->add_option("--end", plan.end, "end site index, for --objective path");
   p->add_option("--metric", plan.metric, "geodesic | deg1e5 (the study's Q-learning unit)")->capture_default_str();
-  p->add_option("--time-limit", plan.time_limit, "wall-clock cap in seconds for iterative solvers (metaheuristics and Q-learning: 150 by default)")
+  p->add_option("--time-limit", plan.time_limit, "wall-clock cap in seconds (metaheuristics and Q-learning: 150 by default; the default solver: none, its budget is kicks)")
       ->check(kFinite);
   p->add_option("--seed", plan.seed, "random seed")->capture_default_str()->check(kSeed);
   p->add_option("--effort", plan.effort, "solver effort: kicks, moves, penalty rounds or episodes (0: default)");

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 
 #include "planner/construction.h"
 #include "planner/exact.h"
@@ -32,8 +33,21 @@ SolveFn construct_ctx(F f) {
 
 // the default: exact for tiny sets; otherwise iterated LK on alpha-nearness candidates from the
 // Held-Karp ascent, starting from the greedy-edge tour
+// under a time limit, the share of it (after the candidate graph) that the 1-tree ascent may
+// take; at 30 000 sites the whole ascent takes 37 s on one core. 0.3 against 0.5, u10k and
+// corr10k at 4-10 s: shorter routes in 4 cases of 4 (0.5 left corr10k at 4 s no kick at all),
+// c5k at 4 s 1.5 % longer, at 8 s the same
+constexpr double kAscentShareOfTimeLimit = 0.3;
+
 SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext& c) {
   if (p.sites() <= 12) return held_karp_exact(p);
+  // a time limit caps the whole solve, not only the kicks: the ascent stops at its share, and
+  // the kicks get what the ascent, the start tour and the first descent have left
+  const Deadline solve_clock(o.time_limit_s);
+  if (std::isfinite(o.time_limit_s)) {
+    c.candidate_graph();  // the ascent's share is of what its graph leaves
+    c.set_ascent_time_limit(kAscentShareOfTimeLimit * std::max(0.0, o.time_limit_s - solve_clock.elapsed()));
+  }
   const auto& cand = c.alpha_candidates();
   if (c.ascent().tree_is_tour) {  // the 1-tree is a tour: it is optimal
     const auto& t = c.ascent().tree;
@@ -50,7 +64,6 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   }
   IteratedLkOptions lk;
   lk.seed = o.seed;
-  lk.time_limit_s = o.time_limit_s;
   lk.kicks = o.effort;
   long kicks = 0;
   // LK's first local optimum lands 0.5-3 % above the ascent's bound on uniform fields and on the
@@ -88,6 +101,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // kicks, and the wider lists lead LK to other local optima. The test above costs one LK pass,
   // about 1 % of the run
   lk.tolerance = kProvenGapTolerance * std::max(0.0, lk.lower_bound + tied);
+  if (std::isfinite(o.time_limit_s)) lk.time_limit_s = std::max(0.0, o.time_limit_s - solve_clock.elapsed());
   const auto tour = iterated_lin_kernighan(p, *lists, start, lk, &kicks);
   return {tour, p.tour_cost(tour) <= meets_bound_below(lk.lower_bound), kicks};
 }

@@ -43,7 +43,11 @@ bool SolveContext::line_survey() {
 }
 
 const AscentResult& SolveContext::ascent() {
-  if (!ascent_) ascent_ = held_karp_ascent(problem_, candidate_graph());
+  if (!ascent_) {
+    AscentOptions options;
+    options.time_limit_s = ascent_time_limit_s_;
+    ascent_ = held_karp_ascent(problem_, candidate_graph(), options);
+  }
   return *ascent_;
 }
 

@@ -40,6 +40,29 @@ TEST(HeldKarpBound, NeverExceedsTheOptimumAndIsClose) {
   }
 }
 
+// a time limit stops the ascent where it is (with no time, before its first step): the penalties
+// it keeps still give a proven bound, only a weaker one
+TEST(HeldKarpBound, StopsAtItsTimeLimitAndStaysABound) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const SiteSet sites = testing::random_planar(16, seed);
+    const Problem p(sites, ProblemSpec{});
+    const CandidateGraph graph = build_candidate_graph(p, 10);
+    AscentOptions none;
+    none.time_limit_s = 0;
+    const AscentResult stopped = held_karp_ascent(p, graph, none);
+    const AscentResult full = held_karp_ascent(p, graph);
+    ASSERT_GT(full.iterations, 0) << "seed " << seed << ": no ascent to stop";
+    EXPECT_TRUE(stopped.hit_time_limit);
+    EXPECT_EQ(stopped.iterations, 0);
+    EXPECT_FALSE(full.hit_time_limit);
+    PlanRequest r;
+    r.solver = "EXACT";
+    const double opt = plan(sites, r).length;
+    EXPECT_LE(route_lower_bound(p, stopped), opt * (1 + 1e-9));
+    EXPECT_LT(route_lower_bound(p, stopped), route_lower_bound(p, full));
+  }
+}
+
 // the candidate-graph 1-tree (the ascent's fast path) on a complete candidate graph must be a
 // minimum 1-tree of the complete graph: the dense one's weight, a spanning tree, for any penalties
 TEST(OneTree, OnACompleteGraphMatchesTheDenseOne) {

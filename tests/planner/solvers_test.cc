@@ -130,6 +130,29 @@ TEST(DefaultSolver, FindsTheOptimumOfSmallSets) {
   }
 }
 
+// a time limit caps the default solver's whole run, its ascent included: with none left it
+// still answers, from its start tour's local optimum, and says so
+TEST(DefaultSolver, KeepsToItsTimeLimitAscentIncluded) {
+  const SiteSet sites = testing::random_planar(300, 7);
+  PlanRequest limited = request("", Objective::Closed);
+  limited.options.time_limit_s = 0;
+  const PlanResult r = plan(sites, limited);
+  expect_valid(r, 300, 0, -1);
+  EXPECT_EQ(r.iterations, 0) << "no kick fits in no time";
+  EXPECT_TRUE(r.hit_time_limit);
+  EXPECT_LE(*r.lower_bound, r.length);
+  const PlanResult unlimited = plan(sites, request("", Objective::Closed));
+  EXPECT_GT(unlimited.iterations, 0);
+  EXPECT_FALSE(unlimited.hit_time_limit);
+  // the ascent, which the solver runs first, stopped too
+  const Problem p(sites, limited.spec);
+  SolveContext context(p);
+  const SolveResult s = default_solver().solve(p, limited.options, context);
+  EXPECT_TRUE(is_valid_tour(p, s.tour));
+  EXPECT_TRUE(context.ascent().hit_time_limit);
+  EXPECT_EQ(context.ascent().iterations, 0);
+}
+
 TEST(DefaultSolver, ReachesTheReferenceOnIty100) {
   const SiteSet sites = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_100.csv");
   const PlanResult closed = plan(sites, request("", Objective::Closed));
