@@ -239,7 +239,7 @@ int main(int argc, char** argv) {
   b->add_option("--objective", bench.objective, "closed | open | path | both")->capture_default_str();
   b->add_option("--metric", bench.metric, "geodesic | deg1e5")->capture_default_str();
   b->add_option("--repeats", bench.repeats, "runs of each seeded solver")->capture_default_str();
-  b->add_option("--time-limit", bench.time_limit, "seconds per run for iterative solvers")->capture_default_str()->check(kFinite);
+  b->add_option("--time-limit", bench.time_limit, "wall-clock seconds per run for the solvers that iterate: metaheuristics, Q-learning and the default solver (its ascent and kicks)")->capture_default_str()->check(kFinite);
   b->add_option("--seed", bench.seed, "first seed")->capture_default_str()->check(kSeed);
   b->add_option("--effort", bench.effort, "solver effort for every run (0: each solver's default)");
   b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
