@@ -31,14 +31,14 @@ SolveFn construct_ctx(F f) {
   return [f](const Problem& p, const SolveOptions&, SolveContext& c) { return SolveResult{f(p, c), false, 0}; };
 }
 
-// the default: exact for tiny sets; otherwise iterated LK on alpha-nearness candidates from the
-// Held-Karp ascent, starting from the greedy-edge tour
 // under a time limit, the share of it (after the candidate graph) that the 1-tree ascent may
 // take; at 30 000 sites the whole ascent takes 37 s on one core. 0.3 against 0.5, u10k and
 // corr10k at 4-10 s: shorter routes in 4 cases of 4 (0.5 left corr10k at 4 s no kick at all),
 // c5k at 4 s 1.5 % longer, at 8 s the same
 constexpr double kAscentShareOfTimeLimit = 0.3;
 
+// the default: exact for tiny sets; otherwise iterated LK on alpha-nearness candidates from the
+// Held-Karp ascent, starting from the greedy-edge tour
 SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext& c) {
   if (p.sites() <= 12) return held_karp_exact(p);
   // a time limit caps the whole solve, not only the kicks: the ascent stops at its share, and
