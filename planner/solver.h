@@ -75,6 +75,8 @@ class SolveContext {
   // the cuts; the value does not depend on it when the programme converges), or from the
   // greedy tour when `tour` is empty
   const SubtourBoundResult& subtour(const std::vector<int>& tour);
+  // a wall-clock cap for the programme, if it has not been solved yet
+  void set_subtour_time_limit(double seconds) { subtour_time_limit_s_ = seconds; }
 
  private:
   const Problem& problem_;
@@ -86,6 +88,7 @@ class SolveContext {
   std::optional<std::vector<std::vector<int>>> alpha_;
   std::optional<bool> line_survey_;
   std::optional<SubtourBoundResult> subtour_;
+  double subtour_time_limit_s_ = std::numeric_limits<double>::infinity();
 };
 
 // the strongest proven bound on the route cost (metres or deg1e5 units; the tied edge not

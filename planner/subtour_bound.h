@@ -15,6 +15,7 @@
 // loop stops (round cap and tailing off included).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "planner/held_karp_bound.h"
@@ -39,12 +40,15 @@ struct SubtourBoundOptions {
   // converge, in up to 190 rounds; every other field measured converges within 120
   int late_round = 200;
   double late_tail_gain = 1e-4;
+  // wall-clock cap: no new round starts after it (the bound, from the last duals, stays proven)
+  double time_limit_s = std::numeric_limits<double>::infinity();
 };
 
 struct SubtourBoundResult {
   double bound = 0;        // proven lower bound on the route cost (the tied edge not counted)
   bool converged = false;  // no violated cut and no negative reduced cost left
   bool tailed_off = false;  // cuts stopped for tailing off (the bound is still proven)
+  bool hit_time_limit = false;  // stopped by SubtourBoundOptions::time_limit_s
   int rounds = 0;  // programmes solved
   int cuts = 0;     // subtour constraints in the final programme
   int blossoms = 0;  // blossom inequalities in it

@@ -36,6 +36,9 @@ SolveFn construct_ctx(F f) {
 // corr10k at 4-10 s: shorter routes in 4 cases of 4 (0.5 left corr10k at 4 s no kick at all),
 // c5k at 4 s 1.5 % longer, at 8 s the same
 constexpr double kAscentShareOfTimeLimit = 0.3;
+// and the share of what is left that the linear programme may take where the ascent stalled
+// (its support joins the candidates; see solve_default)
+constexpr double kProgrammeShareOfTimeLimit = 0.5;
 
 // the default: exact for tiny sets; otherwise iterated LK on alpha-nearness candidates from the
 // Held-Karp ascent, starting from the greedy-edge tour
@@ -92,6 +95,8 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
     auto join = [&](int u, int v) {
       if (std::find(wider[u].begin(), wider[u].end(), v) == wider[u].end()) wider[u].push_back(v);
     };
+    if (std::isfinite(o.time_limit_s))
+      c.set_subtour_time_limit(kProgrammeShareOfTimeLimit * std::max(0.0, o.time_limit_s - solve_clock.elapsed()));
     const SubtourBoundResult& lp = c.subtour(start);
     for (const auto& [u, v] : lp.support) join(u, v), join(v, u);
     lk.lower_bound = std::max(bound, lp.bound) - tied;

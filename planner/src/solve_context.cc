@@ -72,7 +72,9 @@ const std::vector<std::vector<int>>& SolveContext::alpha_candidates() {
 const SubtourBoundResult& SolveContext::subtour(const std::vector<int>& tour) {
   if (subtour_) return *subtour_;
   const std::vector<int> start = tour.empty() ? global_cheapest_arc(problem_, *this) : tour;
-  subtour_ = subtour_bound(problem_, candidate_graph(), start);
+  SubtourBoundOptions options;
+  options.time_limit_s = subtour_time_limit_s_;
+  subtour_ = subtour_bound(problem_, candidate_graph(), start, options);
   return *subtour_;
 }
 

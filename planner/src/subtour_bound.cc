@@ -1,6 +1,7 @@
 #include "planner/subtour_bound.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -369,7 +370,13 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   std::vector<std::pair<double, std::pair<int, int>>> entering;
   bool priced_last = false, after_cuts = false;
   std::vector<double> value;  // of each programme solved since the last pricing
+  const auto started = std::chrono::steady_clock::now();
   for (int round = 0; round < options.max_rounds; ++round) {
+    if (round > 0 && std::isfinite(options.time_limit_s) &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= options.time_limit_s) {
+      r.hit_time_limit = true;
+      break;
+    }
     ++r.rounds;
     if (!lp.solve(after_cuts)) break;
     priced_last = false;

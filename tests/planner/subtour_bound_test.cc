@@ -162,6 +162,28 @@ TEST(SubtourBound, StaysValidWhenStoppedAfterOneRound) {
   }
 }
 
+// with no time, the programme solves its first round only (and once more for the final duals),
+// and its bound is still proven
+TEST(SubtourBound, StopsAtItsTimeLimitAndStaysValid) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const SiteSet sites = testing::random_planar(40, seed);
+    const Problem p(sites, ProblemSpec{});
+    SolveContext c(p);
+    const std::vector<int> tour = default_tour(sites, p);
+    SubtourBoundOptions none;
+    none.time_limit_s = 0;
+    const SubtourBoundResult stopped = subtour_bound(p, c.candidate_graph(), tour, none);
+    const SubtourBoundResult full = subtour_bound(p, c.candidate_graph(), tour);
+    ASSERT_GT(full.rounds, 2) << "seed " << seed << ": nothing to stop";
+    EXPECT_TRUE(stopped.hit_time_limit);
+    EXPECT_FALSE(full.hit_time_limit);
+    EXPECT_LE(stopped.rounds, 2);
+    EXPECT_GT(stopped.bound, 0);
+    EXPECT_LE(stopped.bound, full.bound * (1 + 1e-9));
+    EXPECT_LE(full.bound, p.tour_cost(tour) * (1 + 1e-9));
+  }
+}
+
 TEST(SubtourBound, ProvesAnOpenRouteOnACircleOptimal) {
   ProblemSpec spec;
   spec.objective = Objective::Open;
