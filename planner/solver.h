@@ -1,7 +1,6 @@
 // The solver interface and the registry that finds solvers by the names users type.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -10,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/deadline.h"
 #include "planner/held_karp_bound.h"
 #include "planner/problem.h"
 #include "planner/subtour_bound.h"
@@ -22,21 +22,6 @@ struct SolveOptions {
   double time_limit_s = std::numeric_limits<double>::infinity();
   // solver-specific effort (kicks, moves, penalty rounds, episodes); <= 0 means the solver's default
   long effort = 0;
-};
-
-// a wall-clock deadline, checked by iterative solvers
-class Deadline {
- public:
-  explicit Deadline(double seconds)
-      : start_(std::chrono::steady_clock::now()), seconds_(seconds) {}
-  bool passed() const { return elapsed() >= seconds_; }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_;
-  double seconds_;
 };
 
 // A field whose sites mostly have their 4 nearest on one line through them (collinear_share,

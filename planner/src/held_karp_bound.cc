@@ -1,7 +1,6 @@
 #include "planner/held_karp_bound.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -9,6 +8,7 @@
 #include <lemon/bin_heap.h>
 #include <lemon/maps.h>
 
+#include "planner/deadline.h"
 #include "planner/neighbours.h"
 
 namespace romie::planner {
@@ -185,15 +185,10 @@ AscentResult held_karp_ascent(const Problem& problem, const CandidateGraph& grap
   for (int i = 0; i < n; ++i) v[i] = last_v[i] = t.degree[i] - 2;
 
   int it = 0;
-  const auto started = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    if (!std::isfinite(options.time_limit_s)) return false;
-    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - started;
-    return r.hit_time_limit = spent.count() >= options.time_limit_s;
-  };
+  const Deadline deadline(options.time_limit_s);
   while (!tour && step > t0 / 1024 && period > 0 && it < options.max_iterations && !r.hit_time_limit) {
     for (int p = 1; p <= period && it < options.max_iterations; ++p) {
-      if (out_of_time()) break;
+      if ((r.hit_time_limit = deadline.passed())) break;
       for (int i = 0; i < n; ++i) pi[i] += step * (7 * v[i] + 3 * last_v[i]) / 10.0;
       last_v = v;
       builder.build(pi);

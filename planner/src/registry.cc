@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 
 #include "planner/construction.h"
 #include "planner/exact.h"
@@ -47,10 +46,8 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // a time limit caps the whole solve, not only the kicks: the ascent stops at its share, and
   // the kicks get what the ascent, the start tour and the first descent have left
   const Deadline solve_clock(o.time_limit_s);
-  if (std::isfinite(o.time_limit_s)) {
-    c.candidate_graph();  // the ascent's share is of what its graph leaves
-    c.set_ascent_time_limit(kAscentShareOfTimeLimit * std::max(0.0, o.time_limit_s - solve_clock.elapsed()));
-  }
+  c.candidate_graph();  // the ascent's share is of what its graph leaves
+  c.set_ascent_time_limit(kAscentShareOfTimeLimit * solve_clock.remaining());
   const auto& cand = c.alpha_candidates();
   if (c.ascent().tree_is_tour) {  // the 1-tree is a tour: it is optimal
     const auto& t = c.ascent().tree;
@@ -95,8 +92,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
     auto join = [&](int u, int v) {
       if (std::find(wider[u].begin(), wider[u].end(), v) == wider[u].end()) wider[u].push_back(v);
     };
-    if (std::isfinite(o.time_limit_s))
-      c.set_subtour_time_limit(kProgrammeShareOfTimeLimit * std::max(0.0, o.time_limit_s - solve_clock.elapsed()));
+    c.set_subtour_time_limit(kProgrammeShareOfTimeLimit * solve_clock.remaining());
     const SubtourBoundResult& lp = c.subtour(start);
     for (const auto& [u, v] : lp.support) join(u, v), join(v, u);
     lk.lower_bound = std::max(bound, lp.bound) - tied;
@@ -106,7 +102,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   // kicks, and the wider lists lead LK to other local optima. The test above costs one LK pass,
   // about 1 % of the run
   lk.tolerance = kProvenGapTolerance * std::max(0.0, lk.lower_bound + tied);
-  if (std::isfinite(o.time_limit_s)) lk.time_limit_s = std::max(0.0, o.time_limit_s - solve_clock.elapsed());
+  lk.time_limit_s = solve_clock.remaining();
   const auto tour = iterated_lin_kernighan(p, *lists, start, lk, &kicks);
   return {tour, p.tour_cost(tour) <= meets_bound_below(lk.lower_bound), kicks};
 }

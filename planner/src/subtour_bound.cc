@@ -1,7 +1,6 @@
 #include "planner/subtour_bound.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -11,6 +10,8 @@
 #include <lemon/list_graph.h>
 #include <lemon/glpk.h>
 #include <lemon/nagamochi_ibaraki.h>
+
+#include "planner/deadline.h"
 
 namespace romie::planner {
 namespace {
@@ -370,13 +371,9 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   std::vector<std::pair<double, std::pair<int, int>>> entering;
   bool priced_last = false, after_cuts = false;
   std::vector<double> value;  // of each programme solved since the last pricing
-  const auto started = std::chrono::steady_clock::now();
+  const Deadline deadline(options.time_limit_s);
   for (int round = 0; round < options.max_rounds; ++round) {
-    if (round > 0 && std::isfinite(options.time_limit_s) &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= options.time_limit_s) {
-      r.hit_time_limit = true;
-      break;
-    }
+    if (round > 0 && (r.hit_time_limit = deadline.passed())) break;
     ++r.rounds;
     if (!lp.solve(after_cuts)) break;
     priced_last = false;
