@@ -4,7 +4,9 @@
 // step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
 // its final greedy walk included. The greedy choice is looked up among each row's leading
 // actions (row_leaders.h), and the bootstrap's among kept row maxima (row_max.h), which give the
-// whole-row scans' answers at a fraction of their cost; exploration.h makes the random draws.
+// whole-row scans' answers at a fraction of their cost; exploration.h makes the random draws. An
+// episode's greedy steps along the start of the greedy walk that training has settled (every
+// update there maps its entry to itself) are driven without being computed (greedy_prefix.h).
 #pragma once
 
 #include "planner/solver.h"

@@ -31,6 +31,11 @@ class RowMax {
   // the maximum of row s as of the last argmax(s) call, and kept since
   float max(int s) const { return max_[s]; }
 
+  // whether entry (s, a) taking value v may move row s's maximum or its column (before changed())
+  bool may_move(int s, int a, float v) const { return stale_[s] || v >= max_[s] || a == col_[s]; }
+  // whether column a of row s may be the row's first maximum
+  bool may_hold(int s, int a) const { return stale_[s] || a == col_[s]; }
+
   // entry (s, a) now holds v
   void changed(int s, int a, float v) {
     if (stale_[s]) return;

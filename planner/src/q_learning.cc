@@ -9,6 +9,7 @@
 #include <sys/mman.h>
 
 #include "planner/exploration.h"
+#include "planner/greedy_prefix.h"
 #include "planner/input_error.h"
 #include "planner/row_leaders.h"
 #include "planner/row_max.h"
@@ -118,7 +119,7 @@ class Learner {
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
         sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
-        block_max_(n_ / 16 + 1), blocked_(n_, 0.0f), open_(n_, 1) {
+        prefix_(n_, p.start()), block_max_(n_ / 16 + 1), blocked_(n_, 0.0f), open_(n_, 1) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
     // every step's reward is a distance: read from a table where the table stays in a core's
     // cache (up to 256 sites), computed (a square root) above, where reading it would miss
@@ -189,10 +190,42 @@ class Learner {
   // maxima, the sum and the leaders need no work
   void set(int t, int s, int a, float v, int rank) {
     if (v == q(t, s, a)) return;
+    guard_prefix(t, s, a, v);
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
     greedy_.changed(s, a, keys(s)[a], rank);
+    if (const int i = prefix_.position(s); i >= 0 && i < prefix_.steps()) {
+      // the step from s: its own entry changed, or another may now come first
+      const int c = prefix_.site(i + 1);
+      const float* k = keys(s);
+      if (a == c || k[a] > k[c] || (k[a] == k[c] && a < c)) prefix_.truncate(i);
+    }
+  }
+  // before entry (t, s, a) takes value v: cuts the greedy prefix at the step into s if the
+  // bootstrap that step's updates read from row s may change (table t's argmax moves, or the
+  // other table reads this entry as its argmax's)
+  void guard_prefix(int t, int s, int a, float v) {
+    const int i = prefix_.position(s);
+    if (i < 1) return;
+    if (row_max_[t].may_move(s, a, v) || (tables_ > 1 && row_max_[1 - t].may_hold(s, a))) prefix_.truncate(i - 1);
+  }
+  // the bootstrap of table t's update into state a: the max over every action of a's row (Eq. 1
+  // of the study: the mask applies to choosing actions, not to this max); double Q-learning
+  // reads it from the other table at this table's argmax
+  double bootstrap(int t, int a) {
+    const int a_star = row_argmax(t, a);
+    // reading row a would cost a cache miss per step, and is mostly not needed: one table's
+    // row maximum is kept, and the entries no update writes (the start's column, since the
+    // start is never an action, and the diagonal) stay zero
+    if (tables_ == 1) return row_max_[0].max(a);
+    return a_star != a && a_star != p_.start() ? q(1 - t, a, a_star) : 0.0;
+  }
+  // whether the update of table t's entry (s, a) with reward r maps it to itself
+  bool settled(int t, int s, int a, double r, const QLearningParams& prm) {
+    const double next = left_.items.empty() ? 0.0 : bootstrap(t, a);
+    const float qa = q(t, s, a);
+    return static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)) == qa;
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -227,18 +260,31 @@ class Learner {
     return best_action(s, rank);
   }
 
-  // one training episode; returns its route length (in optimisation costs) and leaves the route in
-  // `route`. Each step chooses the next action before it updates the entry of the step just
-  // taken: the choice reads only row a, which the update of row s leaves alone, and it tells
-  // which entries the next update will read, so that they are on their way meanwhile. The random
-  // draws come in the same order as step by step
+  // one training episode; returns its route length (in optimisation costs) and points `driven` at
+  // its route. It first drives the greedy prefix as far as the coin's next exploration allows,
+  // without computing those steps. Each step then chooses the next action before it updates the
+  // entry of the step just taken: the choice reads only row a, which the update of row s leaves
+  // alone, and it tells which entries the next update will read, so that they are on their way
+  // meanwhile. The random draws come in the same order as step by step
   template <class Rng>
   double run_episode(Rng& rng, EpsilonGreedyCoin& coin, FairCoin& table_coin, const QLearningParams& prm, bool twin,
-                     std::vector<int>& route) {
+                     std::vector<int>& route, const std::vector<int>** driven) {
+    const int k = int(std::min<long>(coin.greedy_ahead(rng), prefix_.steps()));
+    coin.skip(k);
+    if (twin) table_coin.skip(rng, k);
+    if (k == n_ - 1) {  // the whole episode: nothing to compute, nothing changes
+      *driven = &prefix_route_;
+      if (prefix_route_.empty()) prefix_route_.assign(prefix_.sites(), prefix_.sites() + n_);
+      return -prefix_.reward(k);
+    }
+    *driven = &route;
     begin();
-    int s = p_.start();
-    route.assign(1, s);
-    double total = 0;
+    route.assign(prefix_.sites(), prefix_.sites() + k + 1);
+    for (int i = 1; i <= k; ++i) take(route[i]);
+    double total = prefix_.reward(k);
+    // at the prefix's end, greedily so far: a greedy step that changes nothing extends it
+    bool extending = k == prefix_.steps();
+    int s = route.back();
     int rank;
     int a = choose(s, rng, coin, &rank);
     while (true) {
@@ -246,23 +292,21 @@ class Learner {
       take(a);
       route.push_back(a);
       total += r;
-      // bootstrap as Eq. 1 of the study writes it: the max over every action of the next state's
-      // row (the mask applies to choosing actions, not to this max); none at the terminal
       const int t = twin ? table_coin.flip(rng) : 0;
-      double next = 0;
+      double next = 0;  // none at the terminal
       int next_a = -1, next_rank = RowLeaders::kUnknown;
       if (!left_.items.empty()) {
         next_a = choose(a, rng, coin, &next_rank);
         prefetch(a, next_a);
-        const int a_star = row_argmax(t, a);
-        // reading row a would cost a cache miss per step, and is mostly not needed: one table's
-        // row maximum is kept, and the entries no update writes (the start's column, since the
-        // start is never an action, and the diagonal) stay zero
-        if (!twin) next = row_max_[0].max(a);
-        else if (a_star != a && a_star != p_.start()) next = q(1 - t, a, a_star);
+        next = bootstrap(t, a);
       }
       const float qa = q(t, s, a);
-      set(t, s, a, static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)), rank);
+      const float v = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
+      if (extending) {
+        extending = rank != RowLeaders::kUnknown && v == qa && (!twin || settled(1 - t, s, a, r, prm));
+        if (extending) prefix_.extend(a, total), prefix_route_.clear();
+      }
+      set(t, s, a, v, rank);
       if (next_a < 0) break;
       s = a, a = next_a, rank = next_rank;
     }
@@ -295,6 +339,8 @@ class Learner {
   RowLeaders greedy_;             // every row's leading actions under keys()
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
+  GreedyPrefix prefix_;             // the greedy walk's settled start
+  std::vector<int> prefix_route_;  // the prefix as a route, once it is whole
   mutable std::vector<int> scratch_;
   std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
@@ -321,8 +367,9 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   long e = 0;
   for (; e < episodes; ++e) {
     if ((e & 15) == 0 && deadline.passed()) break;
-    const double length = learner.run_episode(rng, coin, table_coin, params, twin, route);
-    if (length < best_length) best_length = length, best = route;
+    const std::vector<int>* driven;
+    const double length = learner.run_episode(rng, coin, table_coin, params, twin, route, &driven);
+    if (length < best_length) best_length = length, best = *driven;
   }
   route = learner.greedy_route();
   if (best.empty() || problem.route_cost(route) <= problem.route_cost(best)) best = route;

@@ -64,5 +64,47 @@ TEST(FairCoin, FlipsTheBitsOfOneDrawPer64Flips) {
   }
 }
 
+// skip(k) leaves the coin and the draws where k flips would: skips of every length, 64 and more
+// among them, from every place in a draw's bits
+TEST(FairCoin, SkipsAsThatManyFlipsWould) {
+  std::mt19937_64 rng(8), plain_rng(8);
+  FairCoin coin, plain;
+  std::mt19937 lengths(2);
+  for (int round = 0; round < 2000; ++round) {
+    const long k = round % 50 == 0 ? 64 + long(lengths() % 200) : long(lengths() % 70);
+    coin.skip(rng, k);
+    for (long i = 0; i < k; ++i) plain.flip(plain_rng);
+    ASSERT_EQ(coin.flip(rng), plain.flip(plain_rng)) << "round " << round << ", skip " << k;
+  }
+  EXPECT_EQ(rng(), plain_rng());
+}
+
+// greedy_ahead() counts the greedy steps before the next exploration, drawing what explore()
+// would, and skip(k) stands for k greedy steps: a coin that skips whenever it can explores at the
+// same steps, and leaves the draws in the same place, as one that is asked at every step
+TEST(EpsilonGreedyCoin, SkipsTheGreedyStepsThatExploreWouldTake) {
+  std::mt19937_64 rng(4), plain_rng(4);
+  EpsilonGreedyCoin coin(0.99, 0.995, 0.01), plain(0.99, 0.995, 0.01);
+  std::mt19937 share(6);
+  long step = 0, skipped = 0, explored = 0;
+  while (step < 200000) {
+    const long ahead = coin.greedy_ahead(rng);
+    const long k = ahead == 0 ? 0 : 1 + long(share() % ahead);  // all of the run, or part of it
+    coin.skip(k);
+    for (long i = 0; i < k; ++i) ASSERT_FALSE(plain.explore(plain_rng)) << "step " << step + i;
+    step += k, skipped += k;
+    const bool x = coin.explore(rng);
+    ASSERT_EQ(x, plain.explore(plain_rng)) << "step " << step;
+    explored += x, ++step;
+  }
+  EXPECT_GT(skipped, step / 2);
+  EXPECT_NEAR(double(explored) / step, 0.01, 0.002);
+  EXPECT_EQ(rng(), plain_rng());
+  // while epsilon decays nothing is sure to be greedy; at zero, everything is
+  EpsilonGreedyCoin fresh(0.99, 0.995, 0.01), never(0.0, 0.9, 0.0);
+  EXPECT_EQ(fresh.greedy_ahead(rng), 0);
+  EXPECT_EQ(never.greedy_ahead(rng), EpsilonGreedyCoin::kNever);
+}
+
 }  // namespace
 }  // namespace romie::planner

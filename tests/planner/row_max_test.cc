@@ -30,6 +30,35 @@ TEST(RowMax, StaysTheFirstMaximumOfEveryRowUnderSingleChanges) {
   }
 }
 
+// may_move() and may_hold() may say yes too often, never too seldom: whenever a change moves the
+// row's maximum or its column, may_move() said so before it; whenever a column holds the first
+// maximum, may_hold() says so
+TEST(RowMax, WarnsOfEveryChangeThatMovesTheMaximum) {
+  const int n = 12;
+  std::vector<std::vector<float>> table(n, std::vector<float>(n, 0.0f));
+  RowMax rows(n);
+  std::mt19937 rng(4);
+  auto first_max = [&](int s) { return int(std::max_element(table[s].begin(), table[s].end()) - table[s].begin()); };
+  long warned = 0;
+  for (int step = 0; step < 20000; ++step) {
+    const int s = int(rng() % n), a = int(rng() % n);
+    const float v = float(int(rng() % 7) - 4);
+    const int col = first_max(s);
+    const float max = table[s][col];
+    const bool warns = rows.may_move(s, a, v);
+    table[s][a] = v;
+    rows.changed(s, a, v);
+    if (first_max(s) != col || table[s][first_max(s)] != max) {
+      ASSERT_TRUE(warns) << "step " << step;
+    }
+    warned += warns;
+    const int q = int(rng() % n);  // some rows stale, others fresh
+    ASSERT_TRUE(rows.may_hold(q, first_max(q))) << "step " << step;
+    if (rng() % 2) rows.argmax(q, [&](int c) { return table[q][c]; });
+  }
+  EXPECT_LT(warned, 20000);  // it does not simply always warn
+}
+
 TEST(RowMax, StartsAtColumnZeroOfAZeroTable) {
   RowMax rows(5);
   const std::vector<float> zeros(5, 0.0f);

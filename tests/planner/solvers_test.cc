@@ -3,6 +3,7 @@
 #include <array>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -362,20 +363,29 @@ TEST(QLearning, DoubleQLearningTrainsEachTableAsMuchAsQLearningItsOne) {
 // bootstrap's argmax another. The solver looks its choice up among each row's leaders
 // (row_leaders.h) and keeps every row's maximum (row_max.h) instead; both must drive the same
 // routes, step for step (the same random draws, exploration.h's, in the same order)
-std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, std::uint64_t seed) {
+std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, std::uint64_t seed,
+                                  const QLearningParams& prm = {}) {
   const int n = p.sites();
   std::vector<std::vector<float>> q(twin ? 2 : 1, std::vector<float>(size_t(n) * n, 0.0f));
   auto key = [&](int s, int a) { return twin ? q[0][s * n + a] + q[1][s * n + a] : q[0][s * n + a]; };
   std::mt19937_64 rng(seed);
-  EpsilonGreedyCoin coin(0.99, 0.995, 0.01);
+  EpsilonGreedyCoin coin(prm.epsilon, prm.epsilon_decay, prm.epsilon_min);
   FairCoin table_coin;
   double best_length = 1e300;
   std::vector<int> best, items, slot(n);
+  // a path's end is admissible only last
+  const int end = p.objective() == Objective::Path ? p.end() : -1;
+  auto admissible = [&](int c) { return slot[c] >= 0 && (c != end || items.size() == 1); };
   auto greedy = [&](int s) {
     int a = -1;
     for (int c = 0; c < n; ++c)
-      if (slot[c] >= 0 && (a < 0 || key(s, c) > key(s, a))) a = c;
+      if (admissible(c) && (a < 0 || key(s, c) > key(s, a))) a = c;
     return a;
+  };
+  auto explore = [&]() {
+    std::vector<int> acts = items;
+    if (end >= 0 && acts.size() > 1) acts.erase(std::find(acts.begin(), acts.end(), end));
+    return acts[rng() % acts.size()];
   };
   auto take = [&](int v) {  // the solver's swap-remove list, so random picks index alike
     const int k = slot[v], last = items.back();
@@ -395,7 +405,7 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
     double total = 0;
     int s = p.start();
     while (!items.empty()) {
-      const int a = coin.explore(rng) ? items[rng() % items.size()] : greedy(s);
+      const int a = coin.explore(rng) ? explore() : greedy(s);
       double r = -p.distance(s, a);
       if (p.objective() == Objective::Closed && items.size() == 1) r -= p.distance(a, p.start());
       take(a);
@@ -408,7 +418,7 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
         next = q[twin ? 1 - t : 0][size_t(a) * n + (std::max_element(row, row + n) - row)];
       }
       float& qa = q[t][size_t(s) * n + a];
-      qa = static_cast<float>(qa + 0.01 * (r + 0.95 * next - qa));
+      qa = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
       s = a;
     }
     if (-total < best_length) best_length = -total, best = route;
@@ -423,19 +433,25 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
   return p.route_cost(route) <= p.route_cost(best) ? route : best;
 }
 
-// an open route from site 0, and a closed tour from site 70: from there the bootstrap's argmax is
-// not always column 0 (never taken, so always 0), and the kept row maxima must follow it
+// an open route from site 0, a closed tour from site n / 2 (from there the bootstrap's argmax
+// is not always column 0, never taken, so always 0, and the kept row maxima must follow it), and
+// a path from site 1 to site n / 3, whose end is admissible only last
 // 150 sites: rows longer than their leader lists, scanned in blocks whose last one overlaps; 40:
 // lists that hold the whole row; 12: rows shorter than one block of the scan
 // 520 sites: rewards computed rather than read from the distance table, and double Q-learning's
 // tables on 2 MB pages; 150, 40, 12: the scan's three paths
+// 20 and 12 sites with 8000 episodes: long enough for the greedy prefix (greedy_prefix.h) to
+// settle, grow whole and be cut again, so that most episodes start with steps not computed
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
-  for (const auto& [n, episodes] : {std::pair{520, 300}, {150, 1500}, {40, 1500}, {12, 1500}}) {
+  for (const auto& [n, episodes] : {std::pair{520, 300}, {150, 1500}, {40, 1500}, {12, 1500}, {20, 8000}, {12, 8000}}) {
     const SiteSet sites = testing::random_planar(n, 5);
-    for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, std::pair{Objective::Closed, n / 2}})
+    const std::tuple<Objective, int, int> routes[] = {
+        {Objective::Open, 0, -1}, {Objective::Closed, n / 2, -1}, {Objective::Path, 1, n / 3}};
+    for (const auto& [objective, start, end] : routes)
       for (bool twin : {false, true}) {
         PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
         r.spec.start = start;
+        r.spec.end = end;
         r.options.effort = episodes;
         r.options.seed = 3;
         r.lower_bound = false;
@@ -444,6 +460,27 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
             << r.solver << " on " << n << " sites from " << start;
       }
   }
+}
+
+// The same under other parameters, where entries settle after one update (alpha 1), overshoot
+// (1.5), or bootstraps change sign (gamma < 0) and entries rise as well as fall: every rule by
+// which the learner cuts its greedy prefix (greedy_prefix.h) is then needed for the same routes
+TEST(QLearning, ChoosesAsThePlainAlgorithmUnderOtherParameters) {
+  const SiteSet sites = testing::random_planar(15, 8);
+  for (const auto& [alpha, gamma] : {std::pair{1.0, 0.95}, {1.5, 0.5}, {0.5, -0.9}, {1.0, -1.0}})
+    for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, {Objective::Closed, 7}})
+      for (bool twin : {false, true}) {
+        ProblemSpec spec;
+        spec.objective = objective, spec.start = start;
+        const Problem problem(sites, spec);
+        QLearningParams prm;
+        prm.alpha = alpha, prm.gamma = gamma;
+        SolveOptions options;
+        options.seed = 5, options.effort = 3000;
+        const SolveResult res = twin ? double_q_learning(problem, options, prm) : q_learning(problem, options, prm);
+        EXPECT_EQ(res.tour, problem.tour_from_order(plain_q_learning(problem, twin, 3000, 5, prm)))
+            << (twin ? "double " : "") << "Q-learning, alpha " << alpha << ", gamma " << gamma << ", from " << start;
+      }
 }
 
 TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {
