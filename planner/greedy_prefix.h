@@ -17,7 +17,7 @@ namespace romie::planner {
 
 class GreedyPrefix {
  public:
-  GreedyPrefix(int n, int start) : site_(n), cost_(n), position_(n, -1) {
+  GreedyPrefix(int n, int start) : site_(n), cost_(n), key_(n), position_(n, -1) {
     site_[0] = start, cost_[0] = 0, position_[start] = 0;
   }
 
@@ -29,9 +29,14 @@ class GreedyPrefix {
   double reward(int i) const { return cost_[i]; }
   // i where site s is s_i; -1 when s is not on the prefix
   int position(int s) const { return position_[s]; }
+  // the greedy key of step i's entry (s_i, s_{i+1}), i < steps(): kept here, as it cannot change
+  // without cutting the step, so that a check need not read the table
+  float key(int i) const { return key_[i]; }
 
-  // step steps() -> s is settled; `reward` is the summed rewards up to and including it
-  void extend(int s, double reward) {
+  // step steps() -> s is settled, its entry's key `key`; `reward` is the summed rewards up to and
+  // including it
+  void extend(int s, float key, double reward) {
+    key_[steps_] = key;
     ++steps_;
     site_[steps_] = s, cost_[steps_] = reward, position_[s] = steps_;
   }
@@ -43,6 +48,7 @@ class GreedyPrefix {
  private:
   std::vector<int> site_;
   std::vector<double> cost_;
+  std::vector<float> key_;
   std::vector<int> position_;
   int steps_ = 0;
 };

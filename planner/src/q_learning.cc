@@ -198,8 +198,8 @@ class Learner {
     if (const int i = prefix_.position(s); i >= 0 && i < prefix_.steps()) {
       // the step from s: its own entry changed, or another may now come first
       const int c = prefix_.site(i + 1);
-      const float* k = keys(s);
-      if (a == c || k[a] > k[c] || (k[a] == k[c] && a < c)) prefix_.truncate(i);
+      const float k = keys(s)[a], kc = prefix_.key(i);
+      if (a == c || k > kc || (k == kc && a < c)) prefix_.truncate(i);
     }
   }
   // before entry (t, s, a) takes value v: cuts the greedy prefix at the step into s if the
@@ -304,7 +304,7 @@ class Learner {
       const float v = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
       if (extending) {
         extending = rank != RowLeaders::kUnknown && v == qa && (!twin || settled(1 - t, s, a, r, prm));
-        if (extending) prefix_.extend(a, total), prefix_route_.clear();
+        if (extending) prefix_.extend(a, keys(s)[a], total), prefix_route_.clear();
       }
       set(t, s, a, v, rank);
       if (next_a < 0) break;
