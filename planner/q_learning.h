@@ -2,9 +2,10 @@
 // the current site, action = the next site with visited sites masked, reward = minus the distance,
 // epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
 // step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
-// its final greedy walk included. The greedy choice is looked up among each row's leading
-// actions (row_leaders.h), and the bootstrap's among kept row maxima (row_max.h), which give the
-// whole-row scans' answers at a fraction of their cost; exploration.h makes the random draws. An
+// its final greedy walk included. After the first episodes, whose updates reorder every row,
+// the greedy choice is looked up among each row's leading actions (row_leaders.h), and the
+// bootstrap's always among kept row maxima (row_max.h), which give the whole-row scans' answers
+// at a fraction of their cost; exploration.h makes the random draws. An
 // episode's greedy steps along the start of the greedy walk that training has settled (every
 // update there maps its entry to itself) are driven without being computed (greedy_prefix.h).
 #pragma once
@@ -20,10 +21,15 @@ struct QLearningParams {
   double epsilon_decay = 0.995;
   double epsilon_min = 0.01;
   long episodes = 0;  // <= 0: default_episodes(n, tables)
+  // the episode from which the greedy choice is looked up among the rows' leaders instead of
+  // scanning the row (the same choices either way); < 0: default_lists_from(n, tables)
+  long lists_from = -1;
 };
 
 // the training episodes a learner with `tables` Q tables gets on `sites` sites by default
 long default_episodes(int sites, int tables);
+// the episode from which such a learner keeps its rows' leaders by default
+long default_lists_from(int sites, int tables);
 
 // largest site count whose Q table(s) the solver will allocate
 int q_learning_max_sites();

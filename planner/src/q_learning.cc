@@ -140,6 +140,10 @@ class Learner {
   // leaders; the whole row is scanned only when every leader has been visited. `rank` gets its
   // place in the row's list (RowLeaders::kUnlisted after a scan), for the update that follows
   int best_action(int s, int* rank) {
+    if (!listed_) {
+      *rank = RowLeaders::kUnlisted;
+      return scan_best_action(s);
+    }
     const int r = greedy_.first_rank(s, [this](int a) { return open_[a]; });
     *rank = r;
     return r >= 0 ? greedy_.column(s, r) : best_action_beyond_leaders(s, rank);
@@ -194,7 +198,7 @@ class Learner {
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
-    greedy_.changed(s, a, keys(s)[a], rank);
+    if (listed_) greedy_.changed(s, a, keys(s)[a], rank);
     if (const int i = prefix_.position(s); i >= 0 && i < prefix_.steps()) {
       // the step from s: its own entry changed, or another may now come first
       const int c = prefix_.site(i + 1);
@@ -313,6 +317,16 @@ class Learner {
     return -total;
   }
 
+  // from now on the greedy choice is looked up among every row's leaders, kept up to date.
+  // Before, it scans: early in training nearly every update changes its entry, and a list's
+  // first entries are the untried actions of lowest index, which the episode visits first, so
+  // the lists cost their upkeep and the lookups scan anyway
+  void list_leaders() {
+    for (int s = 0; s < n_; ++s)
+      greedy_.rebuild(s, [this, s, row = keys(s)](int c) { return never_open(s, c) ? kClosed : row[c]; });
+    listed_ = true;
+  }
+
   std::vector<int> greedy_route() {
     begin();
     std::vector<int> route{p_.start()};
@@ -332,6 +346,7 @@ class Learner {
   const Problem& p_;
   int n_;
   int end_ = -1;
+  bool listed_ = false;  // whether the greedy choice is looked up among the rows' leaders
   int tables_;
   HugeVector<float> q_;           // entry (s, a) of table t at (s n + a) tables + t
   std::vector<double> dist_;      // the distances, where they fit in a core's cache
@@ -356,6 +371,7 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   const long episodes = options.effort > 0     ? options.effort
                         : params.episodes > 0 ? params.episodes
                                               : default_episodes(problem.sites(), twin ? 2 : 1);
+  const long list_from = params.lists_from >= 0 ? params.lists_from : default_lists_from(problem.sites(), twin ? 2 : 1);
   EpsilonGreedyCoin coin(params.epsilon, params.epsilon_decay, params.epsilon_min);
   FairCoin table_coin;
   Deadline deadline(options.time_limit_s);
@@ -367,6 +383,7 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   long e = 0;
   for (; e < episodes; ++e) {
     if ((e & 15) == 0 && deadline.passed()) break;
+    if (e == list_from) learner.list_leaders();
     const std::vector<int>* driven;
     const double length = learner.run_episode(rng, coin, table_coin, params, twin, route, &driven);
     if (length < best_length) best_length = length, best = *driven;
@@ -385,6 +402,11 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
 // (with as many as Q-learning it ran 6.4 % above the study on ity_1000, as long as Q-learning
 // with half of them)
 long default_episodes(int sites, int tables) { return tables * std::max(30000L, 360L * sites); }
+
+// ten updates per entry on average, from measured pairs (one core, default episodes, open): from
+// 5 to 20 all alike within the noise, against lists from the start Q-learning 4-8 % faster on
+// 200-1000 sites, double Q-learning 3-5 % on 500 and 1000, no change on 20-100 sites
+long default_lists_from(int sites, int tables) { return 10L * tables * sites; }
 
 int q_learning_max_sites() { return 5000; }
 

@@ -447,18 +447,25 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
     const SiteSet sites = testing::random_planar(n, 5);
     const std::tuple<Objective, int, int> routes[] = {
         {Objective::Open, 0, -1}, {Objective::Closed, n / 2, -1}, {Objective::Path, 1, n / 3}};
-    for (const auto& [objective, start, end] : routes)
+    for (const auto& [objective, start, end] : routes) {
+      ProblemSpec spec;
+      spec.objective = objective, spec.start = start, spec.end = end;
+      const Problem problem(sites, spec);
+      SolveOptions options;
+      options.seed = 3, options.effort = episodes;
       for (bool twin : {false, true}) {
-        PlanRequest r = request(twin ? "DOUBLE_Q_LEARNING" : "Q_LEARNING", objective);
-        r.spec.start = start;
-        r.spec.end = end;
-        r.options.effort = episodes;
-        r.options.seed = 3;
-        r.lower_bound = false;
-        const Problem problem(sites, r.spec);
-        EXPECT_EQ(plan(sites, r).order, plain_q_learning(problem, twin, episodes, 3))
-            << r.solver << " on " << n << " sites from " << start;
+        const std::vector<int> plain = problem.tour_from_order(plain_q_learning(problem, twin, episodes, 3));
+        // leader lists from the first episode, from a third of the run, and as by default (on
+        // the larger sets: none, the rows scanned throughout)
+        for (long lists_from : {0L, long(episodes) / 3, -1L}) {
+          QLearningParams prm;
+          prm.lists_from = lists_from;
+          const SolveResult res = twin ? double_q_learning(problem, options, prm) : q_learning(problem, options, prm);
+          EXPECT_EQ(res.tour, plain) << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start
+                                     << ", lists from episode " << lists_from;
+        }
       }
+    }
   }
 }
 
