@@ -24,7 +24,8 @@ class GreedyPrefix {
   int steps() const { return steps_; }
   // s_i, for i <= steps()
   int site(int i) const { return site_[i]; }
-  const int* sites() const { return site_.data(); }
+  // s_0 .. s_steps(), then stale entries: a whole route once steps() is n - 1
+  const std::vector<int>& route() const { return site_; }
   // the summed rewards of the first i steps, added up in their order (as an episode adds them)
   double reward(int i) const { return cost_[i]; }
   // i where site s is s_i; -1 when s is not on the prefix

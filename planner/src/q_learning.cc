@@ -194,25 +194,20 @@ class Learner {
   // maxima, the sum and the leaders need no work
   void set(int t, int s, int a, float v, int rank) {
     if (v == q(t, s, a)) return;
-    guard_prefix(t, s, a, v);
+    // the greedy prefix: the step into s if the bootstrap its updates read from row s may
+    // change (table t's argmax moves, or the other table reads this entry as its argmax's)
+    const int i = prefix_.position(s);
+    if (i >= 1 && (row_max_[t].may_move(s, a, v) || (tables_ > 1 && row_max_[1 - t].may_hold(s, a))))
+      prefix_.truncate(i - 1);
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
     if (listed_) greedy_.changed(s, a, keys(s)[a], rank);
-    if (const int i = prefix_.position(s); i >= 0 && i < prefix_.steps()) {
-      // the step from s: its own entry changed, or another may now come first
+    if (i >= 0 && i < prefix_.steps()) {  // and the step from s: its own entry changed, or another may now come first
       const int c = prefix_.site(i + 1);
       const float k = keys(s)[a], kc = prefix_.key(i);
       if (a == c || k > kc || (k == kc && a < c)) prefix_.truncate(i);
     }
-  }
-  // before entry (t, s, a) takes value v: cuts the greedy prefix at the step into s if the
-  // bootstrap that step's updates read from row s may change (table t's argmax moves, or the
-  // other table reads this entry as its argmax's)
-  void guard_prefix(int t, int s, int a, float v) {
-    const int i = prefix_.position(s);
-    if (i < 1) return;
-    if (row_max_[t].may_move(s, a, v) || (tables_ > 1 && row_max_[1 - t].may_hold(s, a))) prefix_.truncate(i - 1);
   }
   // the bootstrap of table t's update into state a: the max over every action of a's row (Eq. 1
   // of the study: the mask applies to choosing actions, not to this max); double Q-learning
@@ -225,11 +220,14 @@ class Learner {
     if (tables_ == 1) return row_max_[0].max(a);
     return a_star != a && a_star != p_.start() ? q(1 - t, a, a_star) : 0.0;
   }
-  // whether the update of table t's entry (s, a) with reward r maps it to itself
-  bool settled(int t, int s, int a, double r, const QLearningParams& prm) {
-    const double next = left_.items.empty() ? 0.0 : bootstrap(t, a);
+  // the value the update of table t's entry (s, a) gives it: reward r, bootstrap `next`
+  float updated(int t, int s, int a, double r, double next, const QLearningParams& prm) {
     const float qa = q(t, s, a);
-    return static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa)) == qa;
+    return static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
+  }
+  // whether that update, with its bootstrap, maps the entry to itself
+  bool settled(int t, int s, int a, double r, const QLearningParams& prm) {
+    return updated(t, s, a, r, left_.items.empty() ? 0.0 : bootstrap(t, a), prm) == q(t, s, a);
   }
   // the end site of a path objective is only admissible last
   const std::vector<int>& admissible() const {
@@ -277,13 +275,12 @@ class Learner {
     coin.skip(k);
     if (twin) table_coin.skip(rng, k);
     if (k == n_ - 1) {  // the whole episode: nothing to compute, nothing changes
-      *driven = &prefix_route_;
-      if (prefix_route_.empty()) prefix_route_.assign(prefix_.sites(), prefix_.sites() + n_);
+      *driven = &prefix_.route();
       return -prefix_.reward(k);
     }
     *driven = &route;
     begin();
-    route.assign(prefix_.sites(), prefix_.sites() + k + 1);
+    route.assign(prefix_.route().begin(), prefix_.route().begin() + k + 1);
     for (int i = 1; i <= k; ++i) take(route[i]);
     double total = prefix_.reward(k);
     // at the prefix's end, greedily so far: a greedy step that changes nothing extends it
@@ -304,11 +301,10 @@ class Learner {
         prefetch(a, next_a);
         next = bootstrap(t, a);
       }
-      const float qa = q(t, s, a);
-      const float v = static_cast<float>(qa + prm.alpha * (r + prm.gamma * next - qa));
+      const float v = updated(t, s, a, r, next, prm);
       if (extending) {
-        extending = rank != RowLeaders::kUnknown && v == qa && (!twin || settled(1 - t, s, a, r, prm));
-        if (extending) prefix_.extend(a, keys(s)[a], total), prefix_route_.clear();
+        extending = rank != RowLeaders::kUnknown && v == q(t, s, a) && (!twin || settled(1 - t, s, a, r, prm));
+        if (extending) prefix_.extend(a, keys(s)[a], total);
       }
       set(t, s, a, v, rank);
       if (next_a < 0) break;
@@ -354,8 +350,7 @@ class Learner {
   RowLeaders greedy_;             // every row's leading actions under keys()
   std::vector<RowMax> row_max_;   // per table: every row's maximum, for the bootstrap
   Remaining left_;
-  GreedyPrefix prefix_;             // the greedy walk's settled start
-  std::vector<int> prefix_route_;  // the prefix as a route, once it is whole
+  GreedyPrefix prefix_;           // the greedy walk's settled start
   mutable std::vector<int> scratch_;
   std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
