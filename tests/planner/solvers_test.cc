@@ -442,6 +442,14 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
 // tables on 2 MB pages; 150, 40, 12: the scan's three paths
 // 20 and 12 sites with 8000 episodes: long enough for the greedy prefix (greedy_prefix.h) to
 // settle, grow whole and be cut again, so that most episodes start with steps not computed
+// the solver's tour for the same run, called directly so that the parameters can be set
+std::vector<int> learned_tour(const Problem& p, bool twin, long episodes, std::uint64_t seed,
+                              const QLearningParams& prm) {
+  SolveOptions options;
+  options.seed = seed, options.effort = episodes;
+  return (twin ? double_q_learning(p, options, prm) : q_learning(p, options, prm)).tour;
+}
+
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
   for (const auto& [n, episodes] : {std::pair{520, 300}, {150, 1500}, {40, 1500}, {12, 1500}, {20, 8000}, {12, 8000}}) {
     const SiteSet sites = testing::random_planar(n, 5);
@@ -451,8 +459,6 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
       ProblemSpec spec;
       spec.objective = objective, spec.start = start, spec.end = end;
       const Problem problem(sites, spec);
-      SolveOptions options;
-      options.seed = 3, options.effort = episodes;
       for (bool twin : {false, true}) {
         const std::vector<int> plain = problem.tour_from_order(plain_q_learning(problem, twin, episodes, 3));
         // leader lists from the first episode, from a third of the run, and as by default (on
@@ -460,9 +466,9 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
         for (long lists_from : {0L, long(episodes) / 3, -1L}) {
           QLearningParams prm;
           prm.lists_from = lists_from;
-          const SolveResult res = twin ? double_q_learning(problem, options, prm) : q_learning(problem, options, prm);
-          EXPECT_EQ(res.tour, plain) << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start
-                                     << ", lists from episode " << lists_from;
+          EXPECT_EQ(learned_tour(problem, twin, episodes, 3, prm), plain)
+              << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start << ", lists from episode "
+              << lists_from;
         }
       }
     }
@@ -482,10 +488,8 @@ TEST(QLearning, ChoosesAsThePlainAlgorithmUnderOtherParameters) {
         const Problem problem(sites, spec);
         QLearningParams prm;
         prm.alpha = alpha, prm.gamma = gamma;
-        SolveOptions options;
-        options.seed = 5, options.effort = 3000;
-        const SolveResult res = twin ? double_q_learning(problem, options, prm) : q_learning(problem, options, prm);
-        EXPECT_EQ(res.tour, problem.tour_from_order(plain_q_learning(problem, twin, 3000, 5, prm)))
+        EXPECT_EQ(learned_tour(problem, twin, 3000, 5, prm),
+                  problem.tour_from_order(plain_q_learning(problem, twin, 3000, 5, prm)))
             << (twin ? "double " : "") << "Q-learning, alpha " << alpha << ", gamma " << gamma << ", from " << start;
       }
 }
