@@ -9,8 +9,9 @@
 // graph, else the runs of the tour whose cut is below 2, else blossom inequalities (Padberg &
 // Hong's heuristic; they cut off fractional 2-matchings the subtour constraints allow, which takes
 // the bound past Held & Karp's), else the support's global minimum cut if it is below 2
-// (Nagamochi-Ibaraki). When none is violated the complete graph is priced and edges of negative
-// reduced cost join. The bound reported is the dual one, sum of duals times right-hand sides plus
+// (Nagamochi-Ibaraki). When no subtour constraint is violated the complete graph is priced and
+// edges of negative reduced cost join; blossoms are added only once none does. Cuts that have
+// not bound for a few rounds leave the programme. The bound reported is the dual one, sum of duals times right-hand sides plus
 // every negative reduced cost over the complete graph, so it is a proven lower bound whenever the
 // loop stops (round cap and tailing off included).
 #pragma once
@@ -51,6 +52,7 @@ struct SubtourBoundResult {
   bool hit_time_limit = false;  // stopped by SubtourBoundOptions::time_limit_s
   int rounds = 0;  // programmes solved
   int cuts = 0;     // subtour constraints in the final programme
+  int dropped = 0;  // subtour constraints added and later dropped for not binding
   int blossoms = 0;  // blossom inequalities in it
   int columns = 0;  // edges in the final programme
   std::vector<std::pair<int, int>> support;  // edges of positive value in its last solution

@@ -27,7 +27,11 @@ ten left out) and dense_sparse800, the shapes of its last check. The thirteenth 
 (thirteenth_session_fields): sampling grids whose lines lie farther apart than their stations,
 with an odd number of lines: ag1000 (25 lines of 40 stations, 25 m x 100 m, exact), agj1000 (the
 same with 3 m jitter), ag1500s (15 slanted lines of 100, 25 m x 120 m, one station in twenty left
-out), ag15x30 (15 lines of 30, 20 m x 60 m) and ag25x20 (25 lines of 20, 25 m x 100 m).
+out), ag15x30 (15 lines of 30, 20 m x 60 m) and ag25x20 (25 lines of 20, 25 m x 100 m). The
+twentieth session's (twentieth_session_fields): nu2000, nu3000, nu5000 and nul1500 (lat,lon)
+uniform; grids ng33 (33 x 33 at 10 m), ng45x22 (jittered), nghole (40 x 40, 30 % left out) and
+ngll31 (lat,lon); nrings (three concentric rings), nring1500; corridors ncorrL (an L) and
+ncorr1000; clusters nc1500 and nc600ll (lat,lon).
 """
 import math
 import os
@@ -73,6 +77,7 @@ def main():
     twelfth_session_fields(out)
     thirteenth_session_fields(out)
     fifteenth_session_fields(out)
+    twentieth_session_fields(out)
 
 
 def ninth_session_fields(out):
@@ -166,6 +171,44 @@ def fifteenth_session_fields(out):
     write(out, "rot15x30", turned([(20.0 * i, 60.0 * j) for j in range(15) for i in range(30)], 30))
     write(out, "rot1000", turned([(25.0 * i, 100.0 * j) for j in range(25) for i in range(40)], 17))
     write(out, "ag10k", [(25.0 * i, 100.0 * j) for j in range(51) for i in range(196)])
+
+
+def write_latlon(outdir, name, pts):
+    """x,y metres written as lat,lon about a point near the Ity mine (local equirectangular)."""
+    with open(os.path.join(outdir, name + ".csv"), "w") as f:
+        f.write("lat,lon\n")
+        for x, y in pts:
+            lat = 6.87 + y / 111320.0
+            lon = -8.10 + x / (111320.0 * math.cos(math.radians(6.87)))
+            f.write(f"{lat:.7f},{lon:.7f}\n")
+
+
+def twentieth_session_fields(out):
+    """Shapes not measured before: uniform 2000-5000, grids odd and with holes, concentric rings,
+    an L-shaped corridor, clusters, and lat/lon input (the "n" prefix keeps them apart)."""
+    r = random.Random(20261221)
+    write(out, "nu2000", [(r.uniform(0, 4000), r.uniform(0, 4000)) for _ in range(2000)])
+    write(out, "nu3000", [(r.uniform(0, 5000), r.uniform(0, 5000)) for _ in range(3000)])
+    write(out, "nu5000", [(r.uniform(0, 7000), r.uniform(0, 7000)) for _ in range(5000)])
+    write_latlon(out, "nul1500", [(r.uniform(0, 3000), r.uniform(0, 3000)) for _ in range(1500)])
+    write(out, "ng33", [(10.0 * i, 10.0 * j) for i in range(33) for j in range(33)])
+    write(out, "ng45x22", [(20.0 * i + r.uniform(-1, 1), 20.0 * j + r.uniform(-1, 1)) for i in range(45) for j in range(22)])
+    write(out, "nghole", [(15.0 * i, 15.0 * j) for i in range(40) for j in range(40) if r.random() < 0.7])
+    write_latlon(out, "ngll31", [(25.0 * i, 25.0 * j) for i in range(31) for j in range(31)])
+    pts = []
+    for radius, k in ((500, 300), (1000, 500), (1500, 700)):
+        pts += [(radius * math.cos(t) + r.uniform(-3, 3), radius * math.sin(t) + r.uniform(-3, 3))
+                for t in (r.uniform(0, 2 * math.pi) for _ in range(k))]
+    write(out, "nrings", pts)
+    write(out, "nring1500", [(2000 * math.cos(t) + r.gauss(0, 10), 2000 * math.sin(t) + r.gauss(0, 10))
+                             for t in (r.uniform(0, 2 * math.pi) for _ in range(1500))])
+    write(out, "ncorrL", [(r.uniform(0, 3000), r.uniform(0, 40)) for _ in range(600)] +
+          [(r.uniform(0, 40), r.uniform(40, 3000)) for _ in range(600)])
+    write(out, "ncorr1000", [(r.uniform(0, 3000), r.uniform(0, 30)) for _ in range(1000)])
+    centres = [(r.uniform(0, 8000), r.uniform(0, 8000)) for _ in range(25)]
+    write(out, "nc1500", [(c[0] + r.gauss(0, 80), c[1] + r.gauss(0, 80)) for c in (r.choice(centres) for _ in range(1500))])
+    centres = [(r.uniform(0, 4000), r.uniform(0, 4000)) for _ in range(8)]
+    write_latlon(out, "nc600ll", [(c[0] + r.gauss(0, 50), c[1] + r.gauss(0, 50)) for c in (r.choice(centres) for _ in range(600))])
 
 
 if __name__ == "__main__":

@@ -18,6 +18,10 @@ namespace {
 
 constexpr double kTol = 1e-6;
 constexpr double kScale = 1e7;
+// a cut that has not bound in this many programmes in a row leaves the programme (1500 sites on
+// three rings, open, the bound from the greedy tour: 39 s -> 3.4 s at 3, 3.7 s at 1, 4.9 s at 5,
+// the same bound at each)
+constexpr int kIdleRounds = 3;
 
 // union-find over nodes, for the components the separations start from
 class DisjointSets {
@@ -51,7 +55,8 @@ class SubtourLp {
   }
 
   int columns() const { return static_cast<int>(edges_.size()); }
-  int cuts() const { return static_cast<int>(cut_rows_.size()); }
+  int cuts() const { return live_cuts_; }
+  int dropped() const { return static_cast<int>(cut_rows_.size()) - live_cuts_; }
   int blossoms() const { return static_cast<int>(blossom_rows_.size()); }
 
   // the tied edge costs 0 here and is held at 1: the bound is on the route, which omits it
@@ -81,9 +86,37 @@ class SubtourLp {
     lemon::GlpkLp::Expr row;
     for (size_t e = 0; e < edges_.size(); ++e)
       if (in[edges_[e].first] != in[edges_[e].second]) row += cols_[e];
-    const int k = cuts();
+    const int k = static_cast<int>(cut_rows_.size());
     cut_rows_.push_back(lp_.addRow(2, row, lemon::GlpkLp::INF));
     for (int v : side) node_cuts_[v].push_back(k);  // stays sorted: k grows
+    cut_side_.push_back(std::move(side));
+    cut_idle_.push_back(0);
+    ++live_cuts_;
+  }
+
+  // drops the cuts that have not bound for `idle_rounds` programmes in a row (their slack basic):
+  // the optimum and the basis stay as they are, and the rows that no longer bind are most of the
+  // programme's nonzeros once it holds a few thousand cuts, each crossed by hundreds of edges
+  // (1500 sites on three rings: 1.2 of 1.7 million). A dropped cut that is violated again is
+  // found and added again
+  void drop_idle_cuts(int idle_rounds) {
+    bool dropped = false;
+    for (size_t k = 0; k < cut_rows_.size(); ++k) {
+      if (cut_side_[k].empty()) continue;
+      if (lp_.rowStatus(cut_rows_[k]) != lemon::GlpkLp::BASIC) {
+        cut_idle_[k] = 0;
+        continue;
+      }
+      if (++cut_idle_[k] < idle_rounds) continue;
+      lp_.erase(cut_rows_[k]);
+      cut_sides_.erase(cut_side_[k]);
+      cut_side_[k].clear();
+      --live_cuts_;
+      dropped = true;
+    }
+    if (!dropped) return;
+    for (auto& cuts : node_cuts_)
+      cuts.erase(std::remove_if(cuts.begin(), cuts.end(), [&](int k) { return cut_side_[k].empty(); }), cuts.end());
   }
 
   double value() const { return lp_.primal(); }
@@ -276,7 +309,8 @@ class SubtourLp {
     std::vector<double> u(n_), y(cut_rows_.size()), reach(n_);
     double bound = 0;
     for (int i = 0; i < n_; ++i) u[i] = lp_.dual(degree_[i]), bound += 2 * u[i];
-    for (size_t k = 0; k < y.size(); ++k) y[k] = std::max(0.0, lp_.dual(cut_rows_[k])), bound += 2 * y[k];
+    for (size_t k = 0; k < y.size(); ++k)
+      if (!cut_side_[k].empty()) y[k] = std::max(0.0, lp_.dual(cut_rows_[k])), bound += 2 * y[k];
     // blossom rows are <=, so their duals are <= 0 and only raise reduced costs: the pruning
     // below stays valid without them
     std::vector<double> z(blossom_rows_.size());
@@ -348,6 +382,9 @@ class SubtourLp {
   std::vector<lemon::GlpkLp::Col> cols_;
   std::unordered_set<long long> have_;
   std::set<std::vector<int>> cut_sides_;
+  std::vector<std::vector<int>> cut_side_;  // per cut, its stored side (empty once dropped)
+  std::vector<int> cut_idle_;  // per cut, the programmes in a row in which it did not bind
+  int live_cuts_ = 0;
   std::vector<lemon::GlpkLp::Row> blossom_rows_;
   std::vector<double> blossom_rhs_;
   std::vector<std::vector<int>> node_blossoms_;  // per node, the blossoms whose handle holds it
@@ -372,6 +409,14 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   bool priced_last = false, after_cuts = false;
   std::vector<double> value;  // of each programme solved since the last pricing
   const Deadline deadline(options.time_limit_s);
+  // the most negative ones, up to one per node a round
+  auto add_entering = [&] {
+    lp.drop_idle_cuts(kIdleRounds);
+    for (size_t k = 0; k < entering.size() && static_cast<int>(k) < n; ++k)
+      lp.add_edge(entering[k].second.first, entering[k].second.second);
+    after_cuts = false;
+    value.clear();  // new edges lower the value: the tail is measured over cut rounds only
+  };
   for (int round = 0; round < options.max_rounds; ++round) {
     if (round > 0 && (r.hit_time_limit = deadline.passed())) break;
     ++r.rounds;
@@ -389,7 +434,19 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
     const auto blossoms =
         cuts.empty() && options.blossoms && !r.tailed_off ? lp.violated_blossoms(x) : std::vector<SubtourLp::Blossom>{};
     if (cuts.empty() && blossoms.empty() && !r.tailed_off) cuts = lp.violated_min_cut(x);
+    // blossoms go into a programme priced over the complete graph: on a restricted edge set
+    // they keep cutting off the fractional solutions that the missing edges force, and the value
+    // climbs above the true one while the proven bound falls (1500 sites on three rings, open:
+    // 2 blossoms a round for 200 rounds, 47 s, the proven bound 1.3 % below where it started)
+    if (cuts.empty() && !blossoms.empty()) {
+      best = std::max(best, lp.price(&entering));
+      if (!entering.empty()) {
+        add_entering();
+        continue;
+      }
+    }
     if (!cuts.empty() || !blossoms.empty()) {
+      lp.drop_idle_cuts(kIdleRounds);
       for (const auto& side : cuts) lp.add_cut(side);
       for (const auto& b : blossoms) lp.add_blossom(b);
       after_cuts = true;
@@ -401,11 +458,7 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
       r.converged = !r.tailed_off;
       break;
     }
-    // the most negative ones, up to one per node a round
-    for (size_t k = 0; k < entering.size() && static_cast<int>(k) < n; ++k)
-      lp.add_edge(entering[k].second.first, entering[k].second.second);
-    after_cuts = false;
-    value.clear();  // new edges lower the value: the tail is measured over cut rounds only
+    add_entering();
   }
   if (!priced_last) {  // stopped at the cap after adding cuts or edges: the final duals
     ++r.rounds;
@@ -413,6 +466,7 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
   }
   r.bound = std::isfinite(best) ? best : 0.0;
   r.cuts = lp.cuts();
+  r.dropped = lp.dropped();
   r.blossoms = lp.blossoms();
   r.columns = lp.columns();
   r.support = lp.support();

@@ -224,5 +224,27 @@ TEST(SubtourBound, ConvergesOnAnOpenCorridor) {
   EXPECT_TRUE(lp.converged) << lp.rounds << " rounds";
 }
 
+// nested rings, open: the programme gathers thousands of cuts, each crossed by hundreds of edges,
+// and most of them stop binding; kept, they made each round a full pass over a million nonzeros
+// and the programme took 4x as long (600 sites; 1500 on three rings: 39 s against 3.4 s)
+TEST(SubtourBound, DropsTheCutsThatStopBindingOnNestedRings) {
+  const SiteSet sites = testing::rings({120, 200, 280}, {200.0, 400.0, 600.0}, 5);
+  ProblemSpec spec;
+  spec.objective = Objective::Open;
+  const Problem p(sites, spec);
+  SolveContext c(p);
+  PlanRequest request;
+  request.spec = spec;
+  request.lower_bound = false;
+  const auto answer = plan(sites, request);
+  const double route = answer.length;
+  const SubtourBoundResult lp = subtour_bound(p, c.candidate_graph(), p.tour_from_order(answer.order));
+  EXPECT_GT(lp.dropped, lp.cuts) << lp.rounds << " rounds";
+  EXPECT_LT(lp.rounds, SubtourBoundOptions{}.max_rounds);
+  EXPECT_LE(lp.bound, route * (1 + 1e-9));
+  EXPECT_GE(lp.bound, route_lower_bound(p, c.ascent()));
+  EXPECT_GT(lp.bound, 0.97 * route);
+}
+
 }  // namespace
 }  // namespace romie::planner

@@ -88,4 +88,22 @@ inline SiteSet circle(int n, double radius = 500.0) {
   return s;
 }
 
+// concentric rings about the origin, counts[k] sites on the ring of radius radii[k] at random
+// angles, each jittered by up to 2 m, from a seed
+inline SiteSet rings(const std::vector<int>& counts, const std::vector<double>& radii, unsigned seed) {
+  SiteSet s;
+  s.source = "rings";
+  s.kind = CoordinateKind::Planar;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> angle(0.0, 2 * M_PI), jitter(-2.0, 2.0);
+  for (size_t k = 0; k < counts.size(); ++k)
+    for (int i = 0; i < counts[k]; ++i) {
+      const double t = angle(rng);
+      s.a.push_back(radii[k] * std::cos(t) + jitter(rng));
+      s.b.push_back(radii[k] * std::sin(t) + jitter(rng));
+      s.line.push_back(static_cast<int>(s.a.size()) + 1);
+    }
+  return s;
+}
+
 }  // namespace romie::planner::testing
