@@ -31,7 +31,8 @@ out), ag15x30 (15 lines of 30, 20 m x 60 m) and ag25x20 (25 lines of 20, 25 m x 
 twentieth session's (twentieth_session_fields): nu2000, nu3000, nu5000 and nul1500 (lat,lon)
 uniform; grids ng33 (33 x 33 at 10 m), ng45x22 (jittered), nghole (40 x 40, 30 % left out) and
 ngll31 (lat,lon); nrings (three concentric rings), nring1500; corridors ncorrL (an L) and
-ncorr1000; clusters nc1500 and nc600ll (lat,lon).
+ncorr1000; clusters nc1500 and nc600ll (lat,lon); and uniform ub1500, ub2000, uc2000, ub2500,
+each from its own random.Random(71..74), for open routes.
 """
 import math
 import os
@@ -209,6 +210,10 @@ def twentieth_session_fields(out):
     write(out, "nc1500", [(c[0] + r.gauss(0, 80), c[1] + r.gauss(0, 80)) for c in (r.choice(centres) for _ in range(1500))])
     centres = [(r.uniform(0, 4000), r.uniform(0, 4000)) for _ in range(8)]
     write_latlon(out, "nc600ll", [(c[0] + r.gauss(0, 50), c[1] + r.gauss(0, 50)) for c in (r.choice(centres) for _ in range(600))])
+    for name, n, side, seed in (("ub2000", 2000, 4000, 71), ("uc2000", 2000, 4000, 72), ("ub1500", 1500, 3500, 73),
+                                ("ub2500", 2500, 4500, 74)):  # the open-route check
+        r = random.Random(seed)
+        write(out, name, [(r.uniform(0, side), r.uniform(0, side)) for _ in range(n)])
 
 
 if __name__ == "__main__":
