@@ -72,11 +72,11 @@ struct IteratedLkOptions {
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
 // rearrangements at the longest edges; kicks.h), each kept only if LK brings the tour back no
-// longer than before. Up to 2000 nodes eight trials race on a twelfth of the budget each, the first
+// longer than before. Up to 3000 sites eight trials race on a twelfth of the budget each, the first
 // from that optimum and each other from its own (the optimum after scattered double bridges and
 // LK); each trial then takes the others' better parts (partition crossover, then
 // their AB-cycles one by one: edge_assembly.h), and the shortest child goes on with the rest,
-// taking the trials' better parts once more at the end. Above 2000 nodes one trial kicks, on a
+// taking the trials' better parts once more at the end. Above 3000 sites one trial kicks, on a
 // two-level list (two_level_tour.h)
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,

@@ -4,7 +4,7 @@
 // piece into the neighbouring segment, then reverses the order of the whole segments between:
 // O(sqrt n) where an array's costs O(n). The same interface as ArrayTour for iterated LK:
 // next/prev, between, 2-opt moves and exact run reversals with a journal; pos() and at() count
-// from the first segment in O(sqrt n), for the kicks' few reads. Used above 2000 nodes: on a
+// from the first segment in O(sqrt n), for the kicks' few reads. Used above 3000 sites: on a
 // 10 000-site corridor, whose out-and-back tour made array reversals 55-60 % of the run.
 #pragma once
 

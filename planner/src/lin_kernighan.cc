@@ -259,7 +259,12 @@ long default_kicks(const Problem& problem) {
 
 namespace {
 
-constexpr int kRaceMaxNodes = 2000;
+// counted in sites, so that an open route races as its closed tour does. 3000 against 2000, seeds
+// 1-3 (twentieth session): 2500-3000 uniform sites closed 0.13-0.23 % shorter, c3k_100 (3000 sites
+// in 100 clusters) 0.5-1.1 % closed, open routes of 2000-3000 sites 0-0.09 % on the whole, at
+// 5-35 % more time (a 3000-site corridor 10.6 -> 14.1 s). At 5000 the race was still 0.07-0.22 %
+// shorter but a 5000-site corridor took 28.5 s against 12.2 s on the array's O(n) reversals
+constexpr int kRaceMaxSites = 3000;
 // eight trials of a twelfth each against six of a tenth, with the budget 10 % smaller to pay for
 // the extra starts and crossovers (seeds 1-20, mean gap: ity_1000 closed 0.073 -> 0.054 %, open
 // 0.066 -> 0.059 % with 7 -> 4 runs above 0.1 %, ity_500 open 0.022 -> 0.013 %, u1000 open
@@ -371,7 +376,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   // the tour cost at which the search stops: optimal, or within the tolerance of the bound
   const double stop_at = meets_bound_below(options.lower_bound) + options.tolerance;
-  if (n > kRaceMaxNodes) {
+  if (problem.sites() > kRaceMaxSites) {
     // one trial, on a two-level list: a reversal there costs O(sqrt n), not O(n)
     TwoLevelTour tour(initial);
     descend(tour);
@@ -386,7 +391,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     if (kicks_done) *kicks_done = 0;
     return tour.nodes();
   }
-  // up to 2000 nodes a race: kRaceTrials trials, a kRaceParts-th of the budget (and of the
+  // up to kRaceMaxSites sites a race: kRaceTrials trials, a kRaceParts-th of the budget (and of the
   // time) each, then each takes the others' better parts and the shortest child goes on with
   // the rest. Runs settle early in different cluster orders or open-route ends, and a small
   // share is enough to tell them apart (seeds 1-10, runs above 0.1 % with two trials of half

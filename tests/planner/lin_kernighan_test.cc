@@ -147,9 +147,9 @@ TEST(IteratedLinKernighan, KeepsTheTiedEdgeAndImprovesOnLk) {
   expect_ilk_improves_on_lk(p, c, 2000);  // the race's trials and its winner spend the whole budget
 }
 
-// above 2000 nodes one trial kicks on a two-level list
-TEST(IteratedLinKernighan, OnMoreThan2000NodesKicksOnATwoLevelList) {
-  const SiteSet sites = testing::random_planar(2100, 10);
+// above 3000 sites one trial kicks on a two-level list
+TEST(IteratedLinKernighan, OnMoreThan3000SitesKicksOnATwoLevelList) {
+  const SiteSet sites = testing::random_planar(3100, 10);
   ProblemSpec spec;
   spec.objective = Objective::Open;
   const Problem p(sites, spec);
