@@ -32,7 +32,8 @@ twentieth session's (twentieth_session_fields): nu2000, nu3000, nu5000 and nul15
 uniform; grids ng33 (33 x 33 at 10 m), ng45x22 (jittered), nghole (40 x 40, 30 % left out) and
 ngll31 (lat,lon); nrings (three concentric rings), nring1500; corridors ncorrL (an L) and
 ncorr1000; clusters nc1500 and nc600ll (lat,lon); and uniform ub1500, ub2000, uc2000, ub2500,
-each from its own random.Random(71..74), for open routes.
+each from its own random.Random(71..74), for open routes; for the race's limit corr3k (15 km x
+80 m) and g54 (54 x 55 at 20 m, jittered), corr5k (25 km x 100 m) and g70 (70 x 70), u10k.
 """
 import math
 import os
@@ -214,6 +215,14 @@ def twentieth_session_fields(out):
                                 ("ub2500", 2500, 4500, 74)):  # the open-route check
         r = random.Random(seed)
         write(out, name, [(r.uniform(0, side), r.uniform(0, side)) for _ in range(n)])
+    # the race's limit: a corridor and a grid at 3000 and 5000 sites, and 10 000 uniform sites
+    for seed, corridor, n, length, width, grid, columns, rows in ((3003, "corr3k", 3000, 15000, 80, "g54", 54, 55),
+                                                                  (5005, "corr5k", 5000, 25000, 100, "g70", 70, 70)):
+        r = random.Random(seed)
+        write(out, corridor, [(r.uniform(0, length), r.uniform(0, width)) for _ in range(n)])
+        write(out, grid, [(20.0 * i + r.uniform(-1, 1), 20.0 * j + r.uniform(-1, 1)) for i in range(columns) for j in range(rows)])
+    r = random.Random(4040)
+    write(out, "u10k", [(r.uniform(0, 10000), r.uniform(0, 10000)) for _ in range(10000)])
 
 
 if __name__ == "__main__":
