@@ -11,9 +11,9 @@
 // the bound past Held & Karp's), else the support's global minimum cut if it is below 2
 // (Nagamochi-Ibaraki). When no subtour constraint is violated the complete graph is priced and
 // edges of negative reduced cost join; blossoms are added only once none does. Cuts that have
-// not bound for a few rounds leave the programme. The bound reported is the dual one, sum of duals times right-hand sides plus
-// every negative reduced cost over the complete graph, so it is a proven lower bound whenever the
-// loop stops (round cap and tailing off included).
+// not bound for a few rounds leave the programme. The bound reported is the dual one, sum of
+// duals times right-hand sides plus every negative reduced cost over the complete graph, so it is
+// a proven lower bound whenever the loop stops (round cap and tailing off included).
 #pragma once
 
 #include <limits>

@@ -19,8 +19,9 @@ namespace {
 constexpr double kTol = 1e-6;
 constexpr double kScale = 1e7;
 // a cut that has not bound in this many programmes in a row leaves the programme (1500 sites on
-// three rings, open, the bound from the greedy tour: 39 s -> 3.4 s at 3, 3.7 s at 1, 4.9 s at 5,
-// the same bound at each)
+// three rings, open, the bound from the greedy tour: 39 s before; dropped right after each solve,
+// 3.4 s at 3, 3.7 s at 1, 4.9 s at 5, the same bound at each; dropped as now, just before the
+// programme changes, 3.2 s at 3)
 constexpr int kIdleRounds = 3;
 
 // union-find over nodes, for the components the separations start from
@@ -437,7 +438,7 @@ SubtourBoundResult subtour_bound(const Problem& problem, const CandidateGraph& g
     // blossoms go into a programme priced over the complete graph: on a restricted edge set
     // they keep cutting off the fractional solutions that the missing edges force, and the value
     // climbs above the true one while the proven bound falls (1500 sites on three rings, open:
-    // 2 blossoms a round for 200 rounds, 47 s, the proven bound 1.3 % below where it started)
+    // 2 blossoms a round for 200 rounds, 39 s, the proven bound falling from 20150 to 19170 m)
     if (cuts.empty() && !blossoms.empty()) {
       best = std::max(best, lp.price(&entering));
       if (!entering.empty()) {
