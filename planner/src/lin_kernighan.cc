@@ -244,8 +244,13 @@ long default_kicks(const Problem& problem) {
   // 6000 + 4 n up to 2000 nodes and 3 more per node beyond (38 000 at 10 000), keeps 10 000
   // sites inside 30 s in slow phases; more kicks gain little there (3.3x the kicks made a
   // uniform 10 000 0.010 % shorter). Open routes list the dummy everywhere, which makes each
-  // kick dearer and each one more useful: they get three fifths (two thirds until LK's chains
-  // kept the dummy to their first level, which made them better at equal time).
+  // kick dearer and each one more useful: up to 1000 sites they get three fifths (two thirds
+  // until LK's chains kept the dummy to their first level, which made them better at equal
+  // time), where ity_1000's 2 s binds. From there the share rises to the whole budget at 2000
+  // sites, which is what open routes get above 3000 too: with three fifths, 2000-site open
+  // routes ended twice as far above the best known as closed ones (five uniform fields of
+  // 1500-2500 sites, seeds 1-8: mean 0.108 -> 0.074 %, runs above 0.1 % 18 -> 11 of 40, for
+  // 35-45 % more time; closed routes given 1.5x gained 0.005 %)
   const long n = problem.size();
   long per_node_x100 = 720;
   if (n <= 200) per_node_x100 = 450;
@@ -254,7 +259,9 @@ long default_kicks(const Problem& problem) {
   else if (n <= 1000) per_node_x100 = 1080 - (n - 500) * 360 / 500;
   const long cap = n <= 2000 ? 6000 + 4 * n : 14000 + 3 * (n - 2000);
   const long kicks = std::max<long>(900, std::min<long>(per_node_x100 * n / 100, cap));
-  return problem.has_dummy() && problem.sites() <= kDummyEverywhereMaxSites ? kicks * 3 / 5 : kicks;
+  const long s = problem.sites();
+  if (!problem.has_dummy() || s >= 2000) return kicks;
+  return s <= 1000 ? kicks * 3 / 5 : kicks * (600 + 400 * (s - 1000) / 1000) / 1000;
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "planner/lin_kernighan.h"
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "planner/construction.h"
@@ -156,6 +158,29 @@ TEST(IteratedLinKernighan, OnMoreThan3000SitesKicksOnATwoLevelList) {
   SolveContext c(p);
   const auto ilk = expect_ilk_improves_on_lk(p, c, 300);
   EXPECT_EQ(expect_ilk_improves_on_lk(p, c, 300), ilk);  // deterministic
+}
+
+// an open route's kicks: three fifths of the closed budget up to 1000 sites (ity_1000's time),
+// rising to the whole of it at 2000 sites and staying there, so no size above gets fewer kicks
+// than one below (at 3000 -> 3001 sites, where the dummy stops being everyone's candidate, the
+// budget used to jump from three fifths to the whole)
+TEST(DefaultKicks, OpenRoutesRiseToTheClosedBudgetFrom1000To2000Sites) {
+  ProblemSpec open;
+  open.objective = Objective::Open;
+  auto kicks = [&](int n, const ProblemSpec& spec) { return default_kicks(Problem(testing::random_planar(n, 3), spec)); };
+  // (an open route has one node more, the dummy, which the per-node budget counts: 1.5 % at most)
+  auto near = [](long a, long b) { return std::abs(a - b) <= b / 64; };
+  for (int n : {200, 500, 1000}) EXPECT_TRUE(near(kicks(n, open), kicks(n, ProblemSpec{}) * 3 / 5)) << n;
+  const long mid = kicks(1500, open), closed_mid = kicks(1500, ProblemSpec{});
+  EXPECT_GT(mid, closed_mid * 3 / 5 + 1000);
+  EXPECT_LT(mid, closed_mid - 1000);
+  for (int n : {2000, 2500, 3000, 3001}) EXPECT_TRUE(near(kicks(n, open), kicks(n, ProblemSpec{}))) << n;
+  long last = 0;
+  for (int n = 900; n <= 3100; n += 100) {
+    const long k = kicks(n == 3000 ? 3001 : n, open);
+    EXPECT_GE(k, last) << n;
+    last = k;
+  }
 }
 
 // a tour that meets the proven bound is optimal: with a bound above any tour no kick is made,
