@@ -28,9 +28,10 @@ add_library(romie::planner ALIAS romie_planner)
 target_include_directories(romie_planner PUBLIC ${PROJECT_SOURCE_DIR})
 # vectorised max reductions (Q-learning's greedy choice) without -ffast-math
 set_source_files_properties(src/q_learning.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-O3")
+find_package(Threads REQUIRED)
 target_link_libraries(romie_planner
   PUBLIC GeographicLib::GeographicLib
-  PRIVATE LEMON::lemon nlohmann_json::nlohmann_json)
+  PRIVATE LEMON::lemon nlohmann_json::nlohmann_json Threads::Threads)
 if(ROMIE_SANITIZE)
   # GCC 12 reports a false -Wmaybe-uninitialized inside LEMON's containers when instrumented
   set_source_files_properties(src/christofides.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

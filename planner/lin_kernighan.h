@@ -68,6 +68,9 @@ struct IteratedLkOptions {
   // kicking also stops once the tour is within this much of lower_bound: proven that close to
   // the optimum, more kicks can gain at most that much
   double tolerance = 0;
+  // threads for the race's trials and crossovers; the tour is the same for any number unless
+  // the time limit binds
+  int threads = 1;
 };
 
 // iterated LK: local optimum, then repeated kicks (mostly local double bridges, some
@@ -76,8 +79,9 @@ struct IteratedLkOptions {
 // from that optimum and each other from its own (the optimum after scattered double bridges and
 // LK); each trial then takes the others' better parts (partition crossover, then
 // their AB-cycles one by one: edge_assembly.h), and the shortest child goes on with the rest,
-// taking the trials' better parts once more at the end. Above 3000 sites one trial kicks, on a
-// two-level list (two_level_tour.h)
+// taking the trials' better parts once more at the end. The trials and the crossovers may run on
+// several threads, each with its own LK; the tour does not depend on how many. Above 3000 sites
+// one trial kicks, on a two-level list (two_level_tour.h)
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,

@@ -41,6 +41,7 @@ struct PlanResult {
   double time_s = 0;        // the solver's wall time
   double bound_time_s = 0;  // extra wall time the bound took
   double time_limit_s = 0;  // the wall-clock cap the solver ran under (infinity: none)
+  int threads = 1;          // the threads it could use
   bool hit_time_limit = false;  // it stopped at that cap, so the answer depends on the machine
   std::vector<std::pair<int, int>> duplicates;
 };

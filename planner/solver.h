@@ -22,6 +22,9 @@ struct SolveOptions {
   double time_limit_s = std::numeric_limits<double>::infinity();
   // solver-specific effort (kicks, moves, penalty rounds, episodes); <= 0 means the solver's default
   long effort = 0;
+  // threads the default solver's racing trials may use; the answer is the same for any number
+  // unless the time limit binds
+  int threads = 1;
 };
 
 // A field whose sites mostly have their 4 nearest on one line through them (collinear_share,

@@ -123,6 +123,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
           req.options.seed = config.seed + static_cast<std::uint64_t>(k);
           req.options.time_limit_s = config.time_limit_s;
           req.options.effort = config.effort;
+          req.options.threads = config.threads;
           req.lower_bound = false;
           const auto r = planner::plan(sites, req);
           lengths.push_back(r.length);

@@ -21,6 +21,7 @@ struct BenchConfig {
   double time_limit_s = 10;          // per run, for the iterative solvers
   std::uint64_t seed = 1;
   long effort = 0;                   // solver effort for every run (0: each solver's default)
+  int threads = 1;                   // for the default solver's racing trials
   std::string reference;             // reference.csv; empty: the one beside each dataset, if any
 };
 

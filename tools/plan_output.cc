@@ -57,6 +57,7 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   if (std::isfinite(r.time_limit_s)) j["time_limit_s"] = r.time_limit_s;
   else j["time_limit_s"] = nullptr;
   j["hit_time_limit"] = r.hit_time_limit;
+  j["threads"] = r.threads;
   j["seed"] = seed;
   j["iterations"] = r.iterations;
   j["sites_file"] = sites.source;

@@ -1,8 +1,10 @@
 // The `romie` command line: the contract scripts and CI rely on (see DESIGN.md).
 // Exit codes: 0 success; 1 the mission failed or an expectation did not hold; 2 bad input or
 // usage; 3 internal error.
+#include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -42,6 +44,7 @@ struct PlanArgs {
   double time_limit = std::numeric_limits<double>::infinity();
   std::uint64_t seed = 1;
   long effort = 0;
+  int threads = 0;
   bool no_bound = false;
   std::string bound = "best";
 };
@@ -50,6 +53,17 @@ struct PlanArgs {
 void check_budget(double time_limit, long effort) {
   if (!(time_limit > 0)) throw InputError("--time-limit", 0, "must be a positive number of seconds");
   if (effort < 0) throw InputError("--effort", 0, "must be 0 (the default) or more");
+}
+
+// --threads: 0 is every core this process may run on (taskset's affinity, not the machine's
+// count, so a run pinned to one core races its trials on one thread)
+int threads_to_use(int threads) {
+  if (threads < 0) throw InputError("--threads", 0, "must be 0 (every core this process may use) or more");
+  if (threads > 0) return threads;
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  if (sched_getaffinity(0, sizeof cpus, &cpus) != 0) return 1;
+  return std::max(1, CPU_COUNT(&cpus));
 }
 
 // a number option's value must be finite: 1e400 parses as infinity, which the options' own checks
@@ -91,6 +105,7 @@ int run_plan(const PlanArgs& a) {
   req.options.seed = a.seed;
   req.options.time_limit_s = a.time_limit;
   req.options.effort = a.effort;
+  req.options.threads = threads_to_use(a.threads);
   req.lower_bound = !a.no_bound;
   if (a.bound != "best" && a.bound != "ascent") throw InputError("--bound", 0, "must be best or ascent, not '" + a.bound + "'");
   req.lp_bound = a.bound == "best";
@@ -108,6 +123,7 @@ struct BenchArgs {
   double time_limit = 10;
   std::uint64_t seed = 1;
   long effort = 0;
+  int threads = 0;
 };
 
 int run_bench_plan(const BenchArgs& a) {
@@ -136,6 +152,7 @@ int run_bench_plan(const BenchArgs& a) {
   c.time_limit_s = a.time_limit;
   c.seed = a.seed;
   c.effort = a.effort;
+  c.threads = threads_to_use(a.threads);
   c.reference = a.reference;
   const auto rows = tools::run_bench(c);
   const std::string table = tools::bench_markdown(rows);
@@ -225,6 +242,7 @@ int main(int argc, char** argv) {
       ->check(kFinite);
   p->add_option("--seed", plan.seed, "random seed")->capture_default_str()->check(kSeed);
   p->add_option("--effort", plan.effort, "solver effort: kicks, moves, penalty rounds or episodes (0: default)");
+  p->add_option("--threads", plan.threads, "threads for the default solver's racing trials (0: every core this process may use); the route is the same for any number unless --time-limit binds")->capture_default_str();
   p->add_option("--out", plan.out, "also write the answer: .json, .csv waypoints or .geojson LineString");
   p->add_flag("--no-bound", plan.no_bound, "skip the Held-Karp lower bound");
   p->add_option("--bound", plan.bound,
@@ -242,6 +260,7 @@ int main(int argc, char** argv) {
   b->add_option("--time-limit", bench.time_limit, "wall-clock seconds per run for the solvers that iterate: metaheuristics, Q-learning and the default solver (its ascent and kicks)")->capture_default_str()->check(kFinite);
   b->add_option("--seed", bench.seed, "first seed")->capture_default_str()->check(kSeed);
   b->add_option("--effort", bench.effort, "solver effort for every run (0: each solver's default)");
+  b->add_option("--threads", bench.threads, "threads for the default solver's racing trials (0: every core this process may use)")->capture_default_str();
   b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
   b->add_option("--markdown", bench.markdown, "also write the table to this file");
 

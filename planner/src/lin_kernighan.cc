@@ -1,8 +1,12 @@
 #include "planner/lin_kernighan.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <memory>
+#include <thread>
 
 #include "planner/edge_assembly.h"
 #include "planner/kicks.h"
@@ -280,6 +284,28 @@ constexpr int kRaceTrials = 8;
 constexpr int kRaceParts = 12;  // each trial gets one part of the budget and of the time limit
 constexpr int kScatterNodesPerBridge = 25;
 
+// task(i, worker) for every i in [0, count), on `threads` workers: worker w takes i = w,
+// w + threads, ... Each task writes only its own results, so they do not depend on the number
+// of workers; an exception in any task is rethrown here once all have finished
+template <class F>
+void for_each_task(int count, int threads, F task) {
+  threads = std::clamp(threads, 1, std::max(1, count));
+  std::vector<std::exception_ptr> failed(threads);
+  auto work = [&](int w) {
+    try {
+      for (int i = w; i < count; i += threads) task(i, w);
+    } catch (...) {
+      failed[w] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+}
+
 // kicks from `tour` until `budget` kicks, the deadline, or a tour cost of `stop_at` or less;
 // returns the kicks made
 template <class Tour>
@@ -407,11 +433,18 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   // it). At 10 000 sites splitting the budget made tours 0.04 % longer: one trial there
   const long share = std::max<long>(1, budget / kRaceParts);
   const Deadline whole(options.time_limit_s);
-  long k = 0;
-  std::vector<std::vector<int>> trials;
-  size_t shortest = 0;
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (int t = 0; t < kRaceTrials; ++t) {
+  // one LK per worker (its queue and chain are its own); the first is the descent's
+  const int threads = std::clamp(options.threads, 1, kRaceTrials);
+  std::vector<std::unique_ptr<LinKernighan>> workers;
+  for (int w = 1; w < threads; ++w) workers.push_back(std::make_unique<LinKernighan>(problem, candidates, true));
+  auto lk_of = [&](int w) -> LinKernighan& { return w == 0 ? lk : *workers[w - 1]; };
+  std::vector<std::vector<int>> trials(kRaceTrials);
+  std::vector<long> trial_kicks(kRaceTrials, 0);
+  // a trial that reaches stop_at ends the race: the trials after it are not needed
+  std::atomic<int> first_done{kRaceTrials};
+  for_each_task(kRaceTrials, threads, [&](int t, int w) {
+    if (t > first_done.load()) return;
+    LinKernighan& wlk = lk_of(w);
     ArrayTour trial(tour.nodes());
     const std::uint64_t trial_seed = options.seed + 0x9E3779B97F4A7C15ULL * t;
     if (t > 0) {
@@ -424,28 +457,46 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
       std::mt19937_64 rng(trial_seed ^ 0xD1B54A32D192ED03ULL);
       std::vector<int> ends;
       scatter_double_bridges(problem, trial, rng, std::max(1, n / kScatterNodesPerBridge), &ends);
-      for (int c : ends) lk.activate(c);
-      lk.optimize(trial);
+      for (int c : ends) wlk.activate(c);
+      wlk.optimize(trial);
       trial.clear_journal();
     }
-    // trial seeds step by splitmix64's increment, so the streams differ
-    k += kick_until(problem, candidates, lk, trial, trial_seed, share,
-                    Deadline(options.time_limit_s * (t + 1) / kRaceParts - whole.elapsed()), stop_at);
-    const double cost = problem.tour_cost(trial.nodes());
-    trials.push_back(trial.nodes());
-    if (cost < best_cost - 1e-7) best_cost = cost, shortest = trials.size() - 1;
-    if (cost <= stop_at) break;  // (near-)optimal: no other trial can do better by more
+    // trial seeds step by splitmix64's increment, so the streams differ. Each trial has a
+    // twelfth of the time limit; trials that run side by side share their slot
+    const int slot = t / threads;
+    trial_kicks[t] = kick_until(problem, candidates, wlk, trial, trial_seed, share,
+                                Deadline(options.time_limit_s * (slot + 1) / kRaceParts - whole.elapsed()), stop_at);
+    trials[t] = trial.nodes();
+    if (problem.tour_cost(trials[t]) <= stop_at) {  // (near-)optimal: no other trial can do better by more
+      int seen = first_done.load();
+      while (t < seen && !first_done.compare_exchange_weak(seen, t)) {
+      }
+    }
+  });
+  trials.resize(std::min(kRaceTrials, first_done.load() + 1));
+  long k = 0;
+  size_t shortest = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (size_t t = 0; t < trials.size(); ++t) {
+    k += trial_kicks[t];
+    const double cost = problem.tour_cost(trials[t]);
+    if (cost < best_cost - 1e-7) best_cost = cost, shortest = t;
   }
   std::vector<int> best = trials[shortest];
   if (best_cost > stop_at) {
     // every trial takes the others' better parts, the shortest first, and the shortest child goes
     // on (seeds 1-20, from the shortest trial's child only -> from every trial's: ity_1000 open
     // 0.104 -> 0.094 % mean, 9 -> 6 runs above 0.1 %; c1200_5 closed 0.313 -> 0.283 %)
-    double child_cost = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < trials.size(); ++i) {
+    const int count = static_cast<int>(trials.size());
+    std::vector<std::vector<int>> children(count);
+    for_each_task(count, threads, [&](int i, int w) {
+      if (i > 0 && whole.passed()) return;  // left empty: the choice below stops there
       const size_t t = (shortest + i) % trials.size();
-      if (i > 0 && whole.passed()) break;
-      std::vector<int> child = with_better_parts(problem, candidates, lk, trials[t], trials, options.seed + t);
+      children[i] = with_better_parts(problem, candidates, lk_of(w), trials[t], trials, options.seed + t);
+    });
+    double child_cost = std::numeric_limits<double>::infinity();
+    for (auto& child : children) {
+      if (child.empty()) break;
       const double cost = problem.tour_cost(child);
       if (cost < child_cost - 1e-7) child_cost = cost, best = std::move(child);
     }

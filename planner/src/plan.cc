@@ -21,6 +21,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   PlanResult out;
   out.time_s = clock.elapsed();
   out.time_limit_s = options.time_limit_s;
+  out.threads = options.threads;
   out.hit_time_limit = std::isfinite(options.time_limit_s) && out.time_s >= options.time_limit_s;
   if (!is_valid_tour(problem, r.tour)) throw std::logic_error(solver->name + " returned an invalid tour");
 

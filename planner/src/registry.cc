@@ -65,6 +65,7 @@ SolveResult solve_default(const Problem& p, const SolveOptions& o, SolveContext&
   IteratedLkOptions lk;
   lk.seed = o.seed;
   lk.kicks = o.effort;
+  lk.threads = o.threads;
   long kicks = 0;
   // LK's first local optimum lands 0.5-3 % above the ascent's bound on uniform fields and on the
   // Ity sets, 4-30 % on clustered fields and corridors, where the ascent stalls and so its

@@ -1,6 +1,7 @@
 #include "planner/lin_kernighan.h"
 
 #include <cstdlib>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -180,6 +181,42 @@ TEST(DefaultKicks, OpenRoutesRiseToTheClosedBudgetFrom1000To2000Sites) {
     const long k = kicks(n == 3000 ? 3001 : n, open);
     EXPECT_GE(k, last) << n;
     last = k;
+  }
+}
+
+// the race's trials and crossovers may run side by side: the tour and the kicks counted are the
+// same for any number of threads, also when a trial meets the bound and ends the race early
+// (the trials after it, which other threads may have run, are left out as if never run)
+TEST(IteratedLinKernighan, RacesToTheSameTourOnAnyNumberOfThreads) {
+  for (const Objective objective : {Objective::Closed, Objective::Open}) {
+    ProblemSpec spec;
+    spec.objective = objective;
+    const Problem p(testing::random_planar(300, 12), spec);
+    SolveContext c(p);
+    auto race = [&](int threads, double lower_bound, long* kicks) {
+      IteratedLkOptions o;
+      o.kicks = 1200;
+      o.threads = threads;
+      o.lower_bound = lower_bound;
+      return iterated_lin_kernighan(p, c.alpha_candidates(), path_cheapest_arc(p), o, kicks);
+    };
+    long one = 0, two = 0, five = 0;
+    const auto tour = race(1, -std::numeric_limits<double>::infinity(), &one);
+    EXPECT_TRUE(is_valid_tour(p, tour));
+    EXPECT_EQ(race(2, -std::numeric_limits<double>::infinity(), &two), tour);
+    EXPECT_EQ(race(5, -std::numeric_limits<double>::infinity(), &five), tour);
+    EXPECT_EQ(two, one);
+    EXPECT_EQ(five, one);
+    // a bound the first trials reach: the race ends at the first of them whatever ran beside it
+    const double length = p.tour_cost(tour) + (p.fixed_a() >= 0 ? p.big() : 0.0);  // without the tie
+    // 0.2 % above the race's tour: met in the second trial (closed, 153 kicks) or the third (open)
+    const double reached = p.tour_cost(tour) + 0.002 * length;
+    long early_one = 0, early_four = 0;
+    const auto early = race(1, reached, &early_one);
+    EXPECT_GT(early_one, 1200 / 12);  // after the first trial's share
+    EXPECT_LT(early_one, one);
+    EXPECT_EQ(race(4, reached, &early_four), early);
+    EXPECT_EQ(early_four, early_one);
   }
 }
 

@@ -60,6 +60,19 @@ TEST(CliPlan, PrintsTheContractFields) {
   EXPECT_EQ(j["hit_time_limit"], false);
 }
 
+// the default solver's racing trials run on --threads (0, the default: every core the process
+// may use); the route and the kicks counted are the same on one thread as on three
+TEST(CliPlan, TheRouteIsTheSameOnAnyNumberOfThreads) {
+  const std::string ity200 = std::string(ROMIE_DATA_DIR) + "/ity/ity_200.csv";
+  const auto one = nlohmann::json::parse(romie("plan " + ity200 + " --objective open --no-bound --threads 1").out);
+  const auto three = nlohmann::json::parse(romie("plan " + ity200 + " --objective open --no-bound --threads 3").out);
+  EXPECT_EQ(one["threads"], 1);
+  EXPECT_EQ(three["threads"], 3);
+  EXPECT_EQ(one["order"], three["order"]);
+  EXPECT_EQ(one["iterations"], three["iterations"]);
+  EXPECT_GE(nlohmann::json::parse(romie("plan " + kIty20).out)["threads"].get<int>(), 1);
+}
+
 TEST(CliPlan, IterativeSolversGetADefaultCapAndSayWhenTheyHitIt) {
   const auto gls = nlohmann::json::parse(romie("plan " + kIty20 + " --solver GLS").out);
   EXPECT_EQ(gls["time_limit_s"], 150.0);
@@ -144,6 +157,8 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
        "/no/such/reference.csv: cannot open file (--reference)"},
       {"plan " + write_temp("commas.csv", "lat,lon\n6,88,-8,10\n6,87,-8,09\n"), ":2: expected 2 fields, found 4"},
       {"plan " + kIty20 + " --bound lp", "--bound: must be best or ascent, not 'lp'"},
+      {"plan " + kIty20 + " --threads -2", "--threads: must be 0 (every core this process may use) or more"},
+      {"bench-plan " + kIty20 + " --threads -1", "--threads: must be 0 (every core this process may use) or more"},
       {"plan", "SITES is required"},
       {"fly", "subcommand"},
   };
