@@ -74,6 +74,9 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
     for (const auto& s : planner::solvers()) names.push_back(s.name);
   for (const auto& n : names)
     if (!planner::find_solver(n)) throw InputError("--solvers", 0, "unknown solver '" + n + "'");
+  // the default solver's times depend on it (its racing trials run side by side)
+  std::cerr << "bench-plan: " << config.threads << " thread" << (config.threads == 1 ? "" : "s")
+            << " for the default solver's racing trials\n";
   std::vector<BenchRow> rows;
   for (const auto& path : config.datasets) {
     const planner::SiteSet sites = planner::load_sites(path);
