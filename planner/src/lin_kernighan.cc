@@ -254,7 +254,7 @@ long default_kicks(const Problem& problem) {
   // sites, which is what open routes get above 3000 too: with three fifths, 2000-site open
   // routes ended twice as far above the best known as closed ones (five uniform fields of
   // 1500-2500 sites, seeds 1-8: mean 0.108 -> 0.074 %, runs above 0.1 % 18 -> 11 of 40, for
-  // 35-45 % more time; closed routes given 1.5x gained 0.005 %)
+  // 25-45 % more time; closed routes given 1.5x the kicks gained about 0.005 %)
   const long n = problem.size();
   long per_node_x100 = 720;
   if (n <= 200) per_node_x100 = 450;
