@@ -51,6 +51,15 @@ template <class Tour>
 void spatial_cuts(const Tour& tour, const std::vector<std::vector<int>>& candidates, std::mt19937_64& rng,
                   int p[4]);
 
+// the lists spatial_cuts walks: `candidates`, less an open route's dummy up to
+// kDummyFreeWalkMaxSites sites. The dummy is everyone's candidate and has no place, so a walk
+// through it jumps across the field, and LK pays more to repair the kick it makes. Where open
+// routes have three fifths of the kicks such jumps were wasted (ity_1000 open, seeds 1-40: the
+// same mean gap in 8 % less time; u500-u1000, c1000, k800 open: 0.027 -> 0.020 %); with the
+// whole budget, at 2000 sites, they pay as moves of the free end (0.080 -> 0.092 % without)
+std::vector<std::vector<int>> walk_lists(const Problem& problem, const std::vector<std::vector<int>>& candidates);
+constexpr int kDummyFreeWalkMaxSites = 1000;
+
 // cut points near one another in the tour: segments of at most 50 nodes (n >= 8)
 void segment_cuts(int n, std::mt19937_64& rng, int p[4]);
 

@@ -56,6 +56,17 @@ void spatial_cuts(const Tour& tour, const std::vector<std::vector<int>>& candida
   std::sort(p, p + 4);
 }
 
+std::vector<std::vector<int>> walk_lists(const Problem& problem, const std::vector<std::vector<int>>& candidates) {
+  std::vector<std::vector<int>> lists = candidates;
+  if (!problem.has_dummy() || problem.sites() > kDummyFreeWalkMaxSites) return lists;
+  const int dummy = problem.sites();
+  for (int i = 0; i < problem.sites() && i < static_cast<int>(lists.size()); ++i) {
+    auto& l = lists[i];
+    l.erase(std::remove(l.begin(), l.end(), dummy), l.end());
+  }
+  return lists;
+}
+
 void segment_cuts(int n, std::mt19937_64& rng, int p[4]) {
   const int span = std::max(1, std::min(50, (n - 4) / 3));
   p[0] = static_cast<int>(rng() % static_cast<unsigned>(n - 3 * span - 1));

@@ -316,6 +316,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
   std::mt19937_64 rng(seed);
   const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
   const std::vector<double> scale = local_scales(problem, candidates);
+  const std::vector<std::vector<int>> walk = walk_lists(problem, candidates);
   // one kick in 8 cuts at long edges (measured on clustered, uniform and the Ity fields); above
   // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 30-50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
@@ -330,7 +331,7 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
     if (k % long_period == long_period - 1) {
       if (!long_edge_kick(problem, tour, rng, arrangements, scale, ends, &delta)) continue;
     } else {
-      if (rng() & 1) spatial_cuts(tour, candidates, rng, p);
+      if (rng() & 1) spatial_cuts(tour, walk, rng, p);
       else segment_cuts(n, rng, p);
       if (!usable_cuts(problem, tour, p)) continue;
       delta = arrangement_delta(problem, tour, p, kDoubleBridge);

@@ -150,6 +150,31 @@ TEST(Kicks, LongEdgeKickCutsLongEdgesAndTheFreeEnd) {
   expect_long_edge_kicks<TwoLevelTour>(5);
 }
 
+// spatial cuts walk the candidate lists without an open route's dummy up to 1000 sites (it is
+// every site's candidate and has no place); above that, and on closed tours, the lists as given
+TEST(Kicks, WalksSkipAnOpenRoutesDummyUpTo1000Sites) {
+  for (int n : {300, 1200}) {
+    for (Objective objective : {Objective::Closed, Objective::Open}) {
+      ProblemSpec spec;
+      spec.objective = objective;
+      const Problem p(testing::random_planar(n, 4), spec);
+      SolveContext c(p);
+      const auto& candidates = c.alpha_candidates();
+      const auto walk = walk_lists(p, candidates);
+      ASSERT_EQ(walk.size(), candidates.size());
+      const bool skips = objective == Objective::Open && n <= kDummyFreeWalkMaxSites;
+      for (int i = 0; i < p.size(); ++i) {
+        std::vector<int> expected = candidates[i];
+        if (objective == Objective::Open && i < p.sites()) {
+          EXPECT_NE(std::find(expected.begin(), expected.end(), p.sites()), expected.end()) << i;
+          if (skips) expected.erase(std::find(expected.begin(), expected.end(), p.sites()));
+        }
+        EXPECT_EQ(walk[i], expected) << n << " " << to_string(objective) << " node " << i;
+      }
+    }
+  }
+}
+
 // 40 tight clusters: the tour has more links between clusters than the usual pool of 12, and
 // each draw cuts links of neighbouring clusters (one of them, and three of the 6 nearest to it)
 template <class Tour>
