@@ -60,7 +60,7 @@ std::vector<std::vector<int>> walk_lists(const Problem& problem, const std::vect
   std::vector<std::vector<int>> lists = candidates;
   if (!problem.has_dummy() || problem.sites() > kDummyFreeWalkMaxSites) return lists;
   const int dummy = problem.sites();
-  for (int i = 0; i < problem.sites() && i < static_cast<int>(lists.size()); ++i) {
+  for (int i = 0; i < problem.sites(); ++i) {
     auto& l = lists[i];
     l.erase(std::remove(l.begin(), l.end(), dummy), l.end());
   }

@@ -306,17 +306,24 @@ void for_each_task(int count, int threads, F task) {
     if (e) std::rethrow_exception(e);
 }
 
+// what the kicks read and never change, made once per problem and shared by every trial
+struct KickInputs {
+  KickInputs(const Problem& problem, const std::vector<std::vector<int>>& candidates)
+      : arrangements(arrangements_replacing_every_cut()), scale(local_scales(problem, candidates)),
+        walk(walk_lists(problem, candidates)) {}
+  std::vector<Arrangement> arrangements;  // for the long-edge kicks
+  std::vector<double> scale;              // each node's local spacing, for the same
+  std::vector<std::vector<int>> walk;     // the lists the spatial cuts walk
+};
+
 // kicks from `tour` until `budget` kicks, the deadline, or a tour cost of `stop_at` or less;
 // returns the kicks made
 template <class Tour>
-long kick_until(const Problem& problem, const std::vector<std::vector<int>>& candidates, LinKernighan& lk,
-                Tour& tour, std::uint64_t seed, long budget, const Deadline& deadline, double stop_at) {
+long kick_until(const Problem& problem, const KickInputs& in, LinKernighan& lk, Tour& tour, std::uint64_t seed,
+                long budget, const Deadline& deadline, double stop_at) {
   double cost = problem.tour_cost(tour.nodes());  // kept up to date kick by kick
   const int n = problem.size();
   std::mt19937_64 rng(seed);
-  const std::vector<Arrangement> arrangements = arrangements_replacing_every_cut();
-  const std::vector<double> scale = local_scales(problem, candidates);
-  const std::vector<std::vector<int>> walk = walk_lists(problem, candidates);
   // one kick in 8 cuts at long edges (measured on clustered, uniform and the Ity fields); above
   // 1000 nodes fewer, as each costs reversals of O(n): 1 in 8 made 10 000 open 30-50 % slower
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
@@ -329,9 +336,9 @@ long kick_until(const Problem& problem, const std::vector<std::vector<int>>& can
     double delta = 0;
     tour.clear_journal();
     if (k % long_period == long_period - 1) {
-      if (!long_edge_kick(problem, tour, rng, arrangements, scale, ends, &delta)) continue;
+      if (!long_edge_kick(problem, tour, rng, in.arrangements, in.scale, ends, &delta)) continue;
     } else {
-      if (rng() & 1) spatial_cuts(tour, walk, rng, p);
+      if (rng() & 1) spatial_cuts(tour, in.walk, rng, p);
       else segment_cuts(n, rng, p);
       if (!usable_cuts(problem, tour, p)) continue;
       delta = arrangement_delta(problem, tour, p, kDoubleBridge);
@@ -410,11 +417,12 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
   const long budget = options.kicks > 0 ? options.kicks : default_kicks(problem);
   // the tour cost at which the search stops: optimal, or within the tolerance of the bound
   const double stop_at = meets_bound_below(options.lower_bound) + options.tolerance;
+  const KickInputs kick_inputs(problem, candidates);
   if (problem.sites() > kRaceMaxSites) {
     // one trial, on a two-level list: a reversal there costs O(sqrt n), not O(n)
     TwoLevelTour tour(initial);
     descend(tour);
-    const long k = kick_until(problem, candidates, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
+    const long k = kick_until(problem, kick_inputs, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
                               stop_at);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
@@ -465,7 +473,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     // trial seeds step by splitmix64's increment, so the streams differ. Each trial has a
     // twelfth of the time limit; trials that run side by side share their slot
     const int slot = t / threads;
-    trial_kicks[t] = kick_until(problem, candidates, wlk, trial, trial_seed, share,
+    trial_kicks[t] = kick_until(problem, kick_inputs, wlk, trial, trial_seed, share,
                                 Deadline(options.time_limit_s * (slot + 1) / kRaceParts - whole.elapsed()), stop_at);
     trials[t] = trial.nodes();
     if (problem.tour_cost(trials[t]) <= stop_at) {  // (near-)optimal: no other trial can do better by more
@@ -502,7 +510,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
       if (cost < child_cost - 1e-7) child_cost = cost, best = std::move(child);
     }
     ArrayTour winner(best);
-    k += kick_until(problem, candidates, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
+    k += kick_until(problem, kick_inputs, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
                     std::max<long>(0, budget - k), whole, stop_at);
     // and once more at the end, for the parts the winner's own kicks never improved
     best = with_better_parts(problem, candidates, lk, winner.nodes(), trials, options.seed + 1);
