@@ -2,8 +2,9 @@
 // the current site, action = the next site with visited sites masked, reward = minus the distance,
 // epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
 // step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
-// its final greedy walk included. After the first episodes, whose updates reorder every row,
-// the greedy choice is looked up among each row's leading actions (row_leaders.h), and the
+// its final greedy walk included. Up to 128 sites the greedy choice is read from every row's
+// whole order (whole_row_order.h); above, after the first episodes, whose updates reorder every
+// row, it is looked up among each row's leading actions (row_leaders.h), and the
 // bootstrap's always among kept row maxima (row_max.h), which give the whole-row scans' answers
 // at a fraction of their cost; exploration.h makes the random draws. An
 // episode's greedy steps along the start of the greedy walk that training has settled (every
@@ -24,6 +25,9 @@ struct QLearningParams {
   // the episode from which the greedy choice is looked up among the rows' leaders instead of
   // scanning the row (the same choices either way); < 0: default_lists_from(n, tables)
   long lists_from = -1;
+  // up to 128 sites the greedy choice is read from every row's whole order (whole_row_order.h),
+  // not from leader lists; false: leader lists at every size (the same choices either way)
+  bool whole_orders = true;
 };
 
 // the training episodes a learner with `tables` Q tables gets on `sites` sites by default

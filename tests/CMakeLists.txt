@@ -15,6 +15,7 @@ add_executable(romie_tests
   planner/sites_test.cc
   planner/solvers_test.cc
   planner/subtour_bound_test.cc
+  planner/whole_row_order_test.cc
   robot/drive_model_test.cc
   robot/robot_description_test.cc
   sim/grid_planner_test.cc

@@ -13,6 +13,7 @@
 #include "planner/input_error.h"
 #include "planner/row_leaders.h"
 #include "planner/row_max.h"
+#include "planner/whole_row_order.h"
 
 namespace romie::planner {
 namespace {
@@ -116,10 +117,11 @@ __attribute__((target_clones("avx2", "default"))) int masked_argmax(const float*
 
 class Learner {
  public:
-  Learner(const Problem& p, int tables)
+  Learner(const Problem& p, int tables, bool whole_orders)
       : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
-        sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(n_), row_max_(tables, RowMax(n_)), left_(n_),
-        prefix_(n_, p.start()), block_max_(n_ / 16 + 1), blocked_(n_, 0.0f), open_(n_, 1) {
+        sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(whole(n_, whole_orders) ? 0 : n_),
+        row_max_(tables, RowMax(n_)), left_(n_), prefix_(n_, p.start()), block_max_(n_ / 16 + 1), blocked_(n_, 0.0f),
+        open_(n_, 1), whole_(whole(n_, whole_orders)), order_(whole_ ? n_ : 0) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
     // every step's reward is a distance: read from a table where the table stays in a core's
     // cache (up to 256 sites), computed (a square root) above, where reading it would miss
@@ -131,15 +133,23 @@ class Learner {
   }
   static constexpr size_t kDistanceCache = 512 << 10;
 
+  static bool whole(int n, bool whole_orders) { return whole_orders && n <= WholeRowOrder::kMaxColumns; }
+
   // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
   const float* keys(int s) const { return &(tables_ == 1 ? q_ : sum_)[idx(s, 0)]; }
   // entry (s, a) of table t; the tables are interleaved, so that a step's reads and writes of
   // both tables' (s, a) share one cache line
   float& q(int t, int s, int a) { return q_[idx(s, a) * tables_ + t]; }
-  // best admissible action from s; ties go to the lowest index. Looked up among the row's
-  // leaders; the whole row is scanned only when every leader has been visited. `rank` gets its
-  // place in the row's list (RowLeaders::kUnlisted after a scan), for the update that follows
+  // best admissible action from s; ties go to the lowest index. Read from the row's whole order
+  // up to 128 sites; above, looked up among the row's leaders, and the whole row scanned only
+  // when every leader has been visited. `rank` gets its place in the row's list or order
+  // (RowLeaders::kUnlisted after a scan), for the update that follows
   int best_action(int s, int* rank) {
+    if (whole_) {
+      const int r = order_.first_open(s, closed_);
+      *rank = r;
+      return r >= 0 ? order_.column(s, r) : -1;
+    }
     if (!listed_) {
       *rank = RowLeaders::kUnlisted;
       return scan_best_action(s);
@@ -172,17 +182,27 @@ class Learner {
   void take(int v) {
     left_.remove(v);
     blocked_[v] = kClosed, open_[v] = 0;
+    if (whole_) close(v, true);
     if (end_ >= 0) {
       open_[end_] = left_.items.size() == 1 && left_.has(end_);
       blocked_[end_] = open_[end_] ? 0.0f : kClosed;
+      if (whole_) close(end_, !open_[end_]);
     }
+  }
+  // site v's bit in closed_
+  void close(int v, bool closed) {
+    const std::uint64_t bit = std::uint64_t(1) << (v & 63);
+    closed_[v >> 6] = closed ? closed_[v >> 6] | bit : closed_[v >> 6] & ~bit;
   }
   // asks the cache for what the update of entry (s, a) reads, and for the lookup from a. Not for
   // double Q-learning's sum, which only an update that changes the entry writes (one in ten at
   // 500 sites): fetched every step, it crowded the cache for nothing
   void prefetch(int s, int a) const {
     __builtin_prefetch(&q_[idx(s, a) * tables_]);
-    greedy_.prefetch(a);
+    if (whole_)
+      order_.prefetch(a);
+    else
+      greedy_.prefetch(a);
   }
   // argmax over the whole row of table t at state s, ties to the lowest index
   int row_argmax(int t, int s) {
@@ -199,10 +219,12 @@ class Learner {
     const int i = prefix_.position(s);
     if (i >= 1 && (row_max_[t].may_move(s, a, v) || (tables_ > 1 && row_max_[1 - t].may_hold(s, a))))
       prefix_.truncate(i - 1);
+    if (whole_)  // before the writes: it reads row s
+      order_.changed(s, a, keys(s), tables_ == 1 ? v : t == 0 ? v + q(1, s, a) : q(0, s, a) + v);
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
-    if (listed_) greedy_.changed(s, a, keys(s)[a], rank);
+    if (!whole_ && listed_) greedy_.changed(s, a, keys(s)[a], rank);
     if (i >= 0 && i < prefix_.steps()) {  // and the step from s: its own entry changed, or another may now come first
       const int c = prefix_.site(i + 1);
       const float k = keys(s)[a], kc = prefix_.key(i);
@@ -248,6 +270,7 @@ class Learner {
     left_.reset(n_);
     std::fill(blocked_.begin(), blocked_.end(), 0.0f);
     std::fill(open_.begin(), open_.end(), 1);
+    closed_[0] = closed_[1] = 0;
     take(p_.start());
   }
 
@@ -318,6 +341,7 @@ class Learner {
   // first entries are the untried actions of lowest index, which the episode visits first, so
   // the lists cost their upkeep and the lookups scan anyway
   void list_leaders() {
+    if (whole_) return;
     for (int s = 0; s < n_; ++s)
       greedy_.rebuild(s, [this, s, row = keys(s)](int c) { return never_open(s, c) ? kClosed : row[c]; });
     listed_ = true;
@@ -355,13 +379,18 @@ class Learner {
   std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
   std::vector<unsigned char> open_;  // 1 for an admissible action, 0 otherwise
+  // up to 128 sites: every row's whole order, looked up with the visited set as a bit set
+  // (closed_; the path end in it until it is the last site left), instead of the leader lists
+  bool whole_;
+  WholeRowOrder order_;
+  WholeRowOrder::Set closed_ = {0, 0};
 };
 
 SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
   if (problem.sites() > q_learning_max_sites())
     throw InputError("--solver", 0, "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
                                         " sites (this set has " + std::to_string(problem.sites()) + ")");
-  Learner learner(problem, twin ? 2 : 1);
+  Learner learner(problem, twin ? 2 : 1, params.whole_orders);
   std::mt19937_64 rng(options.seed);
   const long episodes = options.effort > 0     ? options.effort
                         : params.episodes > 0 ? params.episodes

@@ -9,16 +9,12 @@
 #include <random>
 #include <vector>
 
+#include "planner/test_rows.h"
+
 namespace romie::planner {
 namespace {
 
-// the row's columns in the leaders' order: key high to low, ties to the lower column
-std::vector<int> ranked(const std::vector<float>& row) {
-  std::vector<int> cols(row.size());
-  std::iota(cols.begin(), cols.end(), 0);
-  std::stable_sort(cols.begin(), cols.end(), [&](int a, int b) { return row[a] > row[b]; });
-  return cols;
-}
+using testing::ranked;
 
 // after every change the list must be exactly the first count() columns of the ranked row
 void expect_prefix(const RowLeaders& lead, int s, const std::vector<float>& row) {

@@ -360,8 +360,9 @@ TEST(QLearning, DoubleQLearningTrainsEachTableAsMuchAsQLearningItsOne) {
 }
 
 // The study's algorithm written plainly: the greedy choice is a scan of the whole row, and the
-// bootstrap's argmax another. The solver looks its choice up among each row's leaders
-// (row_leaders.h) and keeps every row's maximum (row_max.h) instead; both must drive the same
+// bootstrap's argmax another. The solver reads its choice from each row's whole order up to 128
+// sites (whole_row_order.h) or looks it up among each row's leaders (row_leaders.h), and keeps
+// every row's maximum (row_max.h) instead; all must drive the same
 // routes, step for step (the same random draws, exploration.h's, in the same order)
 std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, std::uint64_t seed,
                                   const QLearningParams& prm = {}) {
@@ -437,7 +438,8 @@ std::vector<int> plain_q_learning(const Problem& p, bool twin, long episodes, st
 // is not always column 0, never taken, so always 0, and the kept row maxima must follow it), and
 // a path from site 1 to site n / 3, whose end is admissible only last
 // 150 sites: rows longer than their leader lists, scanned in blocks whose last one overlaps; 40:
-// lists that hold the whole row; 12: rows shorter than one block of the scan
+// lists that hold the whole row; 12: rows shorter than one block of the scan. Up to 128 sites
+// also with the whole orders, and 100: orders and visited sets of two 64-bit words
 // 520 sites: rewards computed rather than read from the distance table, and double Q-learning's
 // tables on 2 MB pages; 150, 40, 12: the scan's three paths
 // 20 and 12 sites with 8000 episodes: long enough for the greedy prefix (greedy_prefix.h) to
@@ -451,7 +453,8 @@ std::vector<int> learned_tour(const Problem& p, bool twin, long episodes, std::u
 }
 
 TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
-  for (const auto& [n, episodes] : {std::pair{520, 300}, {150, 1500}, {40, 1500}, {12, 1500}, {20, 8000}, {12, 8000}}) {
+  for (const auto& [n, episodes] :
+       {std::pair{520, 300}, {150, 1500}, {100, 1500}, {40, 1500}, {12, 1500}, {20, 8000}, {12, 8000}}) {
     const SiteSet sites = testing::random_planar(n, 5);
     const std::tuple<Objective, int, int> routes[] = {
         {Objective::Open, 0, -1}, {Objective::Closed, n / 2, -1}, {Objective::Path, 1, n / 3}};
@@ -461,10 +464,14 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
       const Problem problem(sites, spec);
       for (bool twin : {false, true}) {
         const std::vector<int> plain = problem.tour_from_order(plain_q_learning(problem, twin, episodes, 3));
-        // leader lists from the first episode, from a third of the run, and as by default (on
-        // the larger sets: none, the rows scanned throughout)
+        // by default (up to 128 sites, the whole orders), then leader lists from the first
+        // episode, from a third of the run, and from their default episode (on the larger sets:
+        // none, the rows scanned throughout)
+        EXPECT_EQ(learned_tour(problem, twin, episodes, 3, {}), plain)
+            << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start << ", by default";
         for (long lists_from : {0L, long(episodes) / 3, -1L}) {
           QLearningParams prm;
+          prm.whole_orders = false;
           prm.lists_from = lists_from;
           EXPECT_EQ(learned_tour(problem, twin, episodes, 3, prm), plain)
               << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start << ", lists from episode "
