@@ -65,7 +65,7 @@ class WholeRowOrder {
     std::uint8_t col[kMaxColumns];
   };
 
-  int first_open_loop(const std::uint8_t* col, const Set& closed) const {
+  [[gnu::noinline]] int first_open_loop(const std::uint8_t* col, const Set& closed) const {
     for (int r = 0; r < n_; ++r)
       if (!(closed[col[r] >> 6] >> (col[r] & 63) & 1)) return r;
     return -1;
@@ -95,7 +95,7 @@ class WholeRowOrder {
     for (int c = 0; c < n_; ++c) q += c != a && (row[c] > k || (row[c] == k && c < a));
     return q;
   }
-  void changed_loop(std::uint8_t* col, int a, const float* row, float k) const {
+  [[gnu::noinline]] void changed_loop(std::uint8_t* col, int a, const float* row, float k) const {
     const int q = new_place_loop(a, row, k);
     int p = 0;
     while (col[p] != a) ++p;

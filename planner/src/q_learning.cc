@@ -115,13 +115,17 @@ __attribute__((target_clones("avx2", "default"))) int masked_argmax(const float*
   return -1;
 }
 
+// kWhole: every row's whole order (up to 128 sites) instead of leader lists; a parameter of the
+// type, so that the larger sets' learner is compiled as if the whole orders did not exist (as a
+// run-time choice it cost 3 % at 200 and 500 sites)
+template <bool kWhole>
 class Learner {
  public:
-  Learner(const Problem& p, int tables, bool whole_orders)
+  Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
-        sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(whole(n_, whole_orders) ? 0 : n_),
+        sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(kWhole ? 0 : n_),
         row_max_(tables, RowMax(n_)), left_(n_), prefix_(n_, p.start()), block_max_(n_ / 16 + 1), blocked_(n_, 0.0f),
-        open_(n_, 1), whole_(whole(n_, whole_orders)), order_(whole_ ? n_ : 0) {
+        open_(n_, 1), order_(kWhole ? n_ : 0) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
     // every step's reward is a distance: read from a table where the table stays in a core's
     // cache (up to 256 sites), computed (a square root) above, where reading it would miss
@@ -133,8 +137,6 @@ class Learner {
   }
   static constexpr size_t kDistanceCache = 512 << 10;
 
-  static bool whole(int n, bool whole_orders) { return whole_orders && n <= WholeRowOrder::kMaxColumns; }
-
   // what the greedy choice maximises, row s: the table, or the sum of both (double Q-learning)
   const float* keys(int s) const { return &(tables_ == 1 ? q_ : sum_)[idx(s, 0)]; }
   // entry (s, a) of table t; the tables are interleaved, so that a step's reads and writes of
@@ -145,7 +147,7 @@ class Learner {
   // when every leader has been visited. `rank` gets its place in the row's list or order
   // (RowLeaders::kUnlisted after a scan), for the update that follows
   int best_action(int s, int* rank) {
-    if (whole_) {
+    if constexpr (kWhole) {
       const int r = order_.first_open(s, closed_);
       *rank = r;
       return r >= 0 ? order_.column(s, r) : -1;
@@ -182,11 +184,11 @@ class Learner {
   void take(int v) {
     left_.remove(v);
     blocked_[v] = kClosed, open_[v] = 0;
-    if (whole_) close(v, true);
+    if constexpr (kWhole) close(v, true);
     if (end_ >= 0) {
       open_[end_] = left_.items.size() == 1 && left_.has(end_);
       blocked_[end_] = open_[end_] ? 0.0f : kClosed;
-      if (whole_) close(end_, !open_[end_]);
+      if constexpr (kWhole) close(end_, !open_[end_]);
     }
   }
   // site v's bit in closed_
@@ -199,7 +201,7 @@ class Learner {
   // 500 sites): fetched every step, it crowded the cache for nothing
   void prefetch(int s, int a) const {
     __builtin_prefetch(&q_[idx(s, a) * tables_]);
-    if (whole_)
+    if constexpr (kWhole)
       order_.prefetch(a);
     else
       greedy_.prefetch(a);
@@ -219,12 +221,12 @@ class Learner {
     const int i = prefix_.position(s);
     if (i >= 1 && (row_max_[t].may_move(s, a, v) || (tables_ > 1 && row_max_[1 - t].may_hold(s, a))))
       prefix_.truncate(i - 1);
-    if (whole_)  // before the writes: it reads row s
+    if constexpr (kWhole)  // before the writes: it reads row s
       order_.changed(s, a, keys(s), tables_ == 1 ? v : t == 0 ? v + q(1, s, a) : q(0, s, a) + v);
     q(t, s, a) = v;
     row_max_[t].changed(s, a, v);
     if (tables_ > 1) sum_[idx(s, a)] = q(0, s, a) + q(1, s, a);
-    if (!whole_ && listed_) greedy_.changed(s, a, keys(s)[a], rank);
+    if (!kWhole && listed_) greedy_.changed(s, a, keys(s)[a], rank);
     if (i >= 0 && i < prefix_.steps()) {  // and the step from s: its own entry changed, or another may now come first
       const int c = prefix_.site(i + 1);
       const float k = keys(s)[a], kc = prefix_.key(i);
@@ -341,7 +343,7 @@ class Learner {
   // first entries are the untried actions of lowest index, which the episode visits first, so
   // the lists cost their upkeep and the lookups scan anyway
   void list_leaders() {
-    if (whole_) return;
+    if constexpr (kWhole) return;
     for (int s = 0; s < n_; ++s)
       greedy_.rebuild(s, [this, s, row = keys(s)](int c) { return never_open(s, c) ? kClosed : row[c]; });
     listed_ = true;
@@ -379,18 +381,15 @@ class Learner {
   std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
   std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
   std::vector<unsigned char> open_;  // 1 for an admissible action, 0 otherwise
-  // up to 128 sites: every row's whole order, looked up with the visited set as a bit set
-  // (closed_; the path end in it until it is the last site left), instead of the leader lists
-  bool whole_;
+  // kWhole: every row's whole order, looked up with the visited set as a bit set (closed_; the
+  // path end in it until it is the last site left)
   WholeRowOrder order_;
   WholeRowOrder::Set closed_ = {0, 0};
 };
 
-SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
-  if (problem.sites() > q_learning_max_sites())
-    throw InputError("--solver", 0, "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
-                                        " sites (this set has " + std::to_string(problem.sites()) + ")");
-  Learner learner(problem, twin ? 2 : 1, params.whole_orders);
+template <bool kWhole>
+SolveResult train(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
+  Learner<kWhole> learner(problem, twin ? 2 : 1);
   std::mt19937_64 rng(options.seed);
   const long episodes = options.effort > 0     ? options.effort
                         : params.episodes > 0 ? params.episodes
@@ -415,6 +414,14 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
   route = learner.greedy_route();
   if (best.empty() || problem.route_cost(route) <= problem.route_cost(best)) best = route;
   return {problem.tour_from_order(best), false, e};
+}
+
+SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
+  if (problem.sites() > q_learning_max_sites())
+    throw InputError("--solver", 0, "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
+                                        " sites (this set has " + std::to_string(problem.sites()) + ")");
+  if (params.whole_orders && problem.sites() <= WholeRowOrder::kMaxColumns) return train<true>(problem, options, params, twin);
+  return train<false>(problem, options, params, twin);
 }
 
 }  // namespace
