@@ -427,12 +427,16 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
 }  // namespace
 
 // every episode updates n of an n x n table's entries, so n-proportional training gives every
-// entry about the same number of updates at any size (360 each); 30000 is the floor that
-// reproduces the study's lengths on its 20- and 50-site sets. Double Q-learning updates one of
-// its two tables at each step, so it gets twice the episodes for the same training per entry
-// (with as many as Q-learning it ran 6.4 % above the study on ity_1000, as long as Q-learning
-// with half of them)
-long default_episodes(int sites, int tables) { return tables * std::max(30000L, 360L * sites); }
+// entry about the same number of updates at any size; 30000 is the floor that reproduces the
+// study's lengths on its 20- and 50-site sets. Q-learning gets 480 updates per entry: with 360,
+// 5 of 10 seeds ended more than 3 % above the study on ity_100 (mean +3.3 %) and 2 of 8 on
+// ity_500; with 480, 20 seeds on ity_100 and 8 on ity_500 stay within +2.6 %. Double
+// Q-learning updates one of its two tables at each step, and with 360 updates per entry of each
+// table (twice Q-learning's old episodes) 20 seeds on ity_100 and 8 on ity_500 and ity_1000 end
+// within +0.9 % of the study (with Q-learning's old episodes it ran 6.4 % above it on ity_1000)
+long default_episodes(int sites, int tables) {
+  return tables == 1 ? std::max(30000L, 480L * sites) : 2 * std::max(30000L, 360L * sites);
+}
 
 // ten updates per entry on average, from measured pairs (one core, default episodes, open): from
 // 5 to 20 all alike within the noise, against lists from the start Q-learning 4-8 % faster on

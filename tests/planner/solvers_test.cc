@@ -347,16 +347,23 @@ TEST(QLearning, ReproducesTheStudyOnIty20) {
   }
 }
 
-// double Q-learning updates one of its two tables per step: by default it trains twice as many
-// episodes, so each entry of each table gets as many updates as Q-learning's one table
-TEST(QLearning, DoubleQLearningTrainsEachTableAsMuchAsQLearningItsOne) {
+// the default training, as updates per entry: Q-learning's one table 480 per entry, double
+// Q-learning's two tables 360 each (it updates one of them per step), both with a floor of
+// 30000 episodes per table; a run without --effort trains exactly that long
+TEST(QLearning, TrainsEachTableEntryAsOftenAsTheDefaultSays) {
+  EXPECT_EQ(default_episodes(20, 1), 30000);
+  EXPECT_EQ(default_episodes(20, 2), 60000);
+  EXPECT_EQ(default_episodes(100, 1), 48000);
+  EXPECT_EQ(default_episodes(100, 2), 72000);
+  EXPECT_EQ(default_episodes(1000, 1), 480000);
+  EXPECT_EQ(default_episodes(1000, 2), 720000);
   const SiteSet sites = testing::random_planar(100, 4);
   PlanRequest single = request("Q_LEARNING", Objective::Open), twin = request("DOUBLE_Q_LEARNING", Objective::Open);
   single.lower_bound = twin.lower_bound = false;
   const PlanResult q = plan(sites, single), dq = plan(sites, twin);
   ASSERT_FALSE(q.hit_time_limit || dq.hit_time_limit);
   EXPECT_EQ(q.iterations, default_episodes(100, 1));
-  EXPECT_EQ(dq.iterations, 2 * q.iterations);
+  EXPECT_EQ(dq.iterations, default_episodes(100, 2));
 }
 
 // The study's algorithm written plainly: the greedy choice is a scan of the whole row, and the
