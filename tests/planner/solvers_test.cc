@@ -489,6 +489,28 @@ TEST(QLearning, ChoosesAsAPlainScanOfTheWholeRowWould) {
   }
 }
 
+// at the sizes where the whole orders change shape (one word of visited sites or two, a full
+// word, the largest order) and the smallest sets, the whole orders and the leader lists drive
+// the same routes, for both learners and every objective
+TEST(QLearning, WholeOrdersAndLeaderListsAgreeAtEverySizeTheyChangeShape) {
+  for (int n : {2, 3, 63, 64, 65, 127, 128}) {
+    const SiteSet sites = testing::random_planar(n, 11);
+    const std::tuple<Objective, int, int> routes[] = {
+        {Objective::Open, 0, -1}, {Objective::Closed, n / 2, -1}, {Objective::Path, n - 1, 0}};
+    for (const auto& [objective, start, end] : routes) {
+      ProblemSpec spec;
+      spec.objective = objective, spec.start = start, spec.end = end;
+      const Problem problem(sites, spec);
+      for (bool twin : {false, true}) {
+        QLearningParams lists;
+        lists.whole_orders = false;
+        EXPECT_EQ(learned_tour(problem, twin, 600, 7, {}), learned_tour(problem, twin, 600, 7, lists))
+            << (twin ? "double " : "") << "Q-learning on " << n << " sites from " << start;
+      }
+    }
+  }
+}
+
 // The same under other parameters, where entries settle after one update (alpha 1), overshoot
 // (1.5), or bootstraps change sign (gamma < 0) and entries rise as well as fall: every rule by
 // which the learner cuts its greedy prefix (greedy_prefix.h) is then needed for the same routes
