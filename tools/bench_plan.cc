@@ -60,6 +60,10 @@ double stddev_of(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+// times to a tenth of a millisecond: the Q-learners' runs on 20-100 sites take 3-120 ms, and
+// whole milliseconds hid changes of a quarter there
+constexpr int kTimeDigits = 4;
+
 std::string fixed(double v, int digits) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(digits) << v;
@@ -145,7 +149,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
             row.study_basis = s.at("objective") + ", " + s.at("units");
           }
         std::cerr << "bench-plan: " << stem << " " << row.objective << " " << row.solver << " " << fixed(row.mean, 1)
-                  << " " << row.units << " in " << fixed(row.time_mean, 3) << " s\n";
+                  << " " << row.units << " in " << fixed(row.time_mean, kTimeDigits) << " s\n";
         rows.push_back(row);
       }
     }
@@ -163,8 +167,8 @@ std::string bench_markdown(const std::vector<BenchRow>& rows) {
       << r.runs << " | " << fixed(r.mean, 1) << " | " << fixed(r.stddev, 1) << " | " << fixed(r.best, 1) << " | "
       << (r.reference ? fixed(100 * (r.mean - ref) / ref, 3) : "") << " | "
       << (r.reference ? (r.reference_optimal ? "optimal " : "best known ") + fixed(*r.reference, 1) : std::string("—"))
-      << " | " << fixed(100 * (r.mean - r.lower_bound) / r.lower_bound, 3) << " | " << fixed(r.time_mean, 3) << " | "
-      << fixed(r.time_stddev, 3) << " | "
+      << " | " << fixed(100 * (r.mean - r.lower_bound) / r.lower_bound, 3) << " | " << fixed(r.time_mean, kTimeDigits) << " | "
+      << fixed(r.time_stddev, kTimeDigits) << " | "
       << (r.study ? fixed(*r.study, 1) + " (" + r.study_basis + ")" : std::string("")) << " |\n";
   }
   return o.str();
