@@ -124,7 +124,8 @@ class Learner {
   Learner(const Problem& p, int tables)
       : p_(p), n_(p.sites()), tables_(tables), q_(size_t(tables) * n_ * n_, 0.f),
         sum_(tables > 1 ? size_t(n_) * n_ : 0, 0.f), greedy_(kWhole ? 0 : n_),
-        row_max_(tables, RowMax(n_)), left_(n_), prefix_(n_, p.start()), block_max_(n_ / 16 + 1), blocked_(n_, 0.0f),
+        row_max_(tables, RowMax(n_)), left_(n_), prefix_(n_, p.start()), block_max_(kWhole ? 0 : n_ / 16 + 1),
+        blocked_(kWhole ? 0 : n_, 0.0f),
         open_(n_, 1), order_(kWhole ? n_ : 0) {
     end_ = p.objective() == Objective::Path ? p.end() : -1;
     // every step's reward is a distance: read from a table where the table stays in a core's
@@ -183,12 +184,17 @@ class Learner {
   // marks a site visited; the path end stays masked until it is the only site left
   void take(int v) {
     left_.remove(v);
-    blocked_[v] = kClosed, open_[v] = 0;
-    if constexpr (kWhole) close(v, true);
+    open_[v] = 0;
+    if constexpr (kWhole)
+      close(v, true);
+    else
+      blocked_[v] = kClosed;
     if (end_ >= 0) {
       open_[end_] = left_.items.size() == 1 && left_.has(end_);
-      blocked_[end_] = open_[end_] ? 0.0f : kClosed;
-      if constexpr (kWhole) close(end_, !open_[end_]);
+      if constexpr (kWhole)
+        close(end_, !open_[end_]);
+      else
+        blocked_[end_] = open_[end_] ? 0.0f : kClosed;
     }
   }
   // site v's bit in closed_
@@ -270,9 +276,11 @@ class Learner {
 
   void begin() {
     left_.reset(n_);
-    std::fill(blocked_.begin(), blocked_.end(), 0.0f);
     std::fill(open_.begin(), open_.end(), 1);
-    closed_[0] = closed_[1] = 0;
+    if constexpr (kWhole)
+      closed_[0] = closed_[1] = 0;
+    else
+      std::fill(blocked_.begin(), blocked_.end(), 0.0f);
     take(p_.start());
   }
 
@@ -378,8 +386,8 @@ class Learner {
   Remaining left_;
   GreedyPrefix prefix_;           // the greedy walk's settled start
   mutable std::vector<int> scratch_;
-  std::vector<float> block_max_;  // scan_best_action()'s per-block maxima
-  std::vector<float> blocked_;  // 0 for an admissible action, -inf otherwise
+  std::vector<float> block_max_;  // scan_best_action()'s per-block maxima (not kWhole)
+  std::vector<float> blocked_;    // 0 for an admissible action, -inf otherwise (not kWhole)
   std::vector<unsigned char> open_;  // 1 for an admissible action, 0 otherwise
   // kWhole: every row's whole order, looked up with the visited set as a bit set (closed_; the
   // path end in it until it is the last site left)
