@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the generated planar fields of BENCHMARK.md's 2026-12-16 checks (x,y metres, CSV).
+"""Writes the generated planar fields of bench/NOTES.md's checks since 2026-12-16 (x,y metres, CSV).
 
 usage: make_fields.py OUTDIR
 
