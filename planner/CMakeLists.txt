@@ -15,6 +15,7 @@ add_library(romie_planner
   src/partition_crossover.cc
   src/plan.cc
   src/problem.cc
+  src/learning_params.cc
   src/q_learning.cc
   src/registry.cc
   src/savings.cc

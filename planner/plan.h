@@ -44,9 +44,13 @@ struct PlanResult {
   int threads = 1;          // the threads it could use
   bool hit_time_limit = false;  // it stopped at that cap, so the answer depends on the machine
   std::vector<std::pair<int, int>> duplicates;
+  // a Q-learner's setting, its episodes those it was to train (effort, the setting's or the default)
+  std::optional<QLearningParams> learning;
+  std::string learning_setting;  // describe() of it: study-text, study-code or its values
 };
 
-// throws InputError for an unknown solver or a spec that does not fit the sites
+// throws InputError for an unknown solver, a spec that does not fit the sites, or a learner's
+// hyper-parameter out of range (check_learning_params)
 PlanResult plan(const SiteSet& sites, const PlanRequest& request);
 
 }  // namespace romie::planner

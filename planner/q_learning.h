@@ -1,7 +1,8 @@
 // Q_LEARNING and DOUBLE_Q_LEARNING as the study describes them (its Algorithms 1 and 2): state =
 // the current site, action = the next site with visited sites masked, reward = minus the distance,
-// epsilon-greedy exploration; alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995 after every
-// step down to 0.01; Q tables start at zero. The answer is the shortest route the agent drove,
+// epsilon-greedy exploration; by default alpha 0.01, gamma 0.95, epsilon 0.99 decayed by 0.995
+// after every step down to 0.01 (learning_params.h has the study code's setting too); Q tables
+// start at zero. The answer is the shortest route the agent drove,
 // its final greedy walk included. Up to 128 sites the greedy choice is read from every row's
 // whole order (whole_row_order.h); above, after the first episodes, whose updates reorder every
 // row, it is looked up among each row's leading actions (row_leaders.h), and the
@@ -11,24 +12,10 @@
 // update there maps its entry to itself) are driven without being computed (greedy_prefix.h).
 #pragma once
 
+#include "planner/learning_params.h"
 #include "planner/solver.h"
 
 namespace romie::planner {
-
-struct QLearningParams {
-  double alpha = 0.01;
-  double gamma = 0.95;
-  double epsilon = 0.99;
-  double epsilon_decay = 0.995;
-  double epsilon_min = 0.01;
-  long episodes = 0;  // <= 0: default_episodes(n, tables)
-  // the episode from which the greedy choice is looked up among the rows' leaders instead of
-  // scanning the row (the same choices either way); < 0: default_lists_from(n, tables)
-  long lists_from = -1;
-  // up to 128 sites the greedy choice is read from every row's whole order (whole_row_order.h),
-  // not from leader lists; false: leader lists at every size (the same choices either way)
-  bool whole_orders = true;
-};
 
 // the training episodes a learner with `tables` Q tables gets on `sites` sites by default
 long default_episodes(int sites, int tables);

@@ -11,6 +11,7 @@
 
 #include "planner/deadline.h"
 #include "planner/held_karp_bound.h"
+#include "planner/learning_params.h"
 #include "planner/problem.h"
 #include "planner/subtour_bound.h"
 
@@ -25,6 +26,8 @@ struct SolveOptions {
   // threads the default solver's racing trials may use; the answer is the same for any number
   // unless the time limit binds
   int threads = 1;
+  // the Q-learners' hyper-parameters and episodes (learning_params.h); the others ignore them
+  QLearningParams learning;
 };
 
 // A field whose sites mostly have their 4 nearest on one line through them (collinear_share,

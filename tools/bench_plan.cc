@@ -116,6 +116,9 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
         BenchRow row;
         row.dataset = stem;
         row.solver = info->name;
+        // a Q-learner's row names its setting unless it is the default, the study's text
+        if (info->family == planner::SolverFamily::ReinforcementLearning && planner::describe(config.learning) != "study-text")
+          row.solver += " (" + planner::describe(config.learning) + ")";
         row.objective = planner::to_string(objective);
         row.metric = planner::to_string(base.spec.metric);
         row.n = sites.size();
@@ -131,6 +134,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& config) {
           req.options.time_limit_s = config.time_limit_s;
           req.options.effort = config.effort;
           req.options.threads = config.threads;
+          req.options.learning = config.learning;
           req.lower_bound = false;
           const auto r = planner::plan(sites, req);
           lengths.push_back(r.length);

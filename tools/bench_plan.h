@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/learning_params.h"
 #include "planner/problem.h"
 
 namespace romie::tools {
@@ -23,6 +24,7 @@ struct BenchConfig {
   long effort = 0;                   // solver effort for every run (0: each solver's default)
   int threads = 1;                   // for the default solver's racing trials
   std::string reference;             // reference.csv; empty: the one beside each dataset, if any
+  planner::QLearningParams learning; // the Q-learners' setting (its name beside theirs unless study-text)
 };
 
 struct BenchRow {

@@ -60,6 +60,12 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   j["threads"] = r.threads;
   j["seed"] = seed;
   j["iterations"] = r.iterations;
+  if (r.learning) {
+    const planner::QLearningParams& l = *r.learning;
+    j["learning"] = {{"setting", r.learning_setting}, {"alpha", l.alpha},         {"gamma", l.gamma},
+                     {"epsilon", l.epsilon},          {"epsilon_decay", l.epsilon_decay}, {"epsilon_min", l.epsilon_min},
+                     {"episodes", l.episodes}};
+  }
   j["sites_file"] = sites.source;
   nlohmann::json dups = nlohmann::json::array();
   for (const auto& [a, b] : r.duplicates) dups.push_back({a, b});

@@ -38,6 +38,45 @@ using namespace romie;
 constexpr int kBadInput = 2;
 constexpr int kInternal = 3;
 
+// a Q-learner's setting by name, then any hyper-parameter given alone on top of it
+struct LearningArgs {
+  std::string setting = "study-text";
+  std::optional<double> alpha, gamma, epsilon, epsilon_decay, epsilon_min;
+  bool given() const { return !option().empty(); }
+  // the first of these options given, for the message when no learner is to use them
+  std::string option() const {
+    if (setting != "study-text") return "--rl-params";
+    if (alpha) return "--alpha";
+    if (gamma) return "--gamma";
+    if (epsilon) return "--epsilon";
+    if (epsilon_decay) return "--epsilon-decay";
+    if (epsilon_min) return "--epsilon-min";
+    return "";
+  }
+  planner::QLearningParams params() const {
+    planner::QLearningParams p = planner::learning_setting(setting);
+    if (alpha) p.alpha = *alpha;
+    if (gamma) p.gamma = *gamma;
+    if (epsilon) p.epsilon = *epsilon;
+    if (epsilon_decay) p.epsilon_decay = *epsilon_decay;
+    if (epsilon_min) p.epsilon_min = *epsilon_min;
+    planner::check_learning_params(p);
+    return p;
+  }
+};
+
+void add_learning_options(CLI::App* app, LearningArgs& l, const CLI::Validator& finite) {
+  app->add_option("--rl-params", l.setting,
+                  "Q-learners' setting: study-text (alpha 0.01, gamma 0.95, epsilon 0.99, decay 0.995, the study's text) or "
+                  "study-code (alpha 0.9, gamma 0.95, epsilon 0.7, decay 0.999, 2000 episodes, its published code)")
+      ->capture_default_str();
+  app->add_option("--alpha", l.alpha, "Q-learners' learning rate, in (0, 1] (overrides --rl-params)")->check(finite);
+  app->add_option("--gamma", l.gamma, "Q-learners' discount, in [0, 1]")->check(finite);
+  app->add_option("--epsilon", l.epsilon, "Q-learners' first exploration rate, in [0, 1]")->check(finite);
+  app->add_option("--epsilon-decay", l.epsilon_decay, "factor on epsilon after every step, in (0, 1]")->check(finite);
+  app->add_option("--epsilon-min", l.epsilon_min, "epsilon's floor, in [0, 1]")->check(finite);
+}
+
 struct PlanArgs {
   std::string sites, solver, objective = "closed", metric = "geodesic", out;
   int start = 0, end = -1;
@@ -47,6 +86,7 @@ struct PlanArgs {
   int threads = 0;
   bool no_bound = false;
   std::string bound = "best";
+  LearningArgs learning;
 };
 
 // the budget options romie plan and romie bench-plan share
@@ -106,6 +146,14 @@ int run_plan(const PlanArgs& a) {
   req.options.time_limit_s = a.time_limit;
   req.options.effort = a.effort;
   req.options.threads = threads_to_use(a.threads);
+  req.options.learning = a.learning.params();
+  if (a.learning.given()) {
+    const planner::SolverInfo* info = a.solver.empty() ? nullptr : planner::find_solver(a.solver);
+    if (info && info->family != planner::SolverFamily::ReinforcementLearning)
+      throw InputError(a.learning.option(), 0, "the Q-learners' setting applies to Q_LEARNING and DOUBLE_Q_LEARNING, not " + info->name);
+    if (!info && a.solver.empty())
+      throw InputError(a.learning.option(), 0, "the Q-learners' setting applies to Q_LEARNING and DOUBLE_Q_LEARNING, not the default solver");
+  }
   req.lower_bound = !a.no_bound;
   if (a.bound != "best" && a.bound != "ascent") throw InputError("--bound", 0, "must be best or ascent, not '" + a.bound + "'");
   req.lp_bound = a.bound == "best";
@@ -124,6 +172,7 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   long effort = 0;
   int threads = 0;
+  LearningArgs learning;
 };
 
 int run_bench_plan(const BenchArgs& a) {
@@ -153,6 +202,13 @@ int run_bench_plan(const BenchArgs& a) {
   c.seed = a.seed;
   c.effort = a.effort;
   c.threads = threads_to_use(a.threads);
+  c.learning = a.learning.params();
+  if (a.learning.given() && !c.solvers.empty() &&
+      std::none_of(c.solvers.begin(), c.solvers.end(), [](const std::string& n) {
+        const planner::SolverInfo* info = planner::find_solver(n);
+        return info && info->family == planner::SolverFamily::ReinforcementLearning;
+      }))
+    throw InputError(a.learning.option(), 0, "the Q-learners' setting needs Q_LEARNING or DOUBLE_Q_LEARNING among --solvers");
   c.reference = a.reference;
   const auto rows = tools::run_bench(c);
   const std::string table = tools::bench_markdown(rows);
@@ -245,6 +301,7 @@ int main(int argc, char** argv) {
   p->add_option("--threads", plan.threads, "threads for the default solver's racing trials (0: every core this process may use); the route is the same for any number unless --time-limit binds")->capture_default_str();
   p->add_option("--out", plan.out, "also write the answer: .json, .csv waypoints or .geojson LineString");
   p->add_flag("--no-bound", plan.no_bound, "skip the Held-Karp lower bound");
+  add_learning_options(p, plan.learning, kFinite);
   p->add_option("--bound", plan.bound,
                 "best: the linear programme's bound up to 2000 sites where it is higher (subtour and blossom cuts); "
                 "ascent: the 1-tree ascent's only (faster)")
@@ -263,6 +320,7 @@ int main(int argc, char** argv) {
   b->add_option("--threads", bench.threads, "threads for the default solver's racing trials (0: every core this process may use)")->capture_default_str();
   b->add_option("--reference", bench.reference, "reference.csv (default: beside each dataset)");
   b->add_option("--markdown", bench.markdown, "also write the table to this file");
+  add_learning_options(b, bench.learning, kFinite);
 
   app.add_subcommand("solvers", "list the solvers and their aliases");
 

@@ -4,12 +4,15 @@
 #include <stdexcept>
 
 #include "planner/input_error.h"
+#include "planner/q_learning.h"
 
 namespace romie::planner {
 
 PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
   if (!solver) throw InputError("--solver", 0, "unknown solver '" + request.solver + "' (see romie solvers)");
+  const bool learner = solver->family == SolverFamily::ReinforcementLearning;
+  if (learner) check_learning_params(request.options.learning);
   const Problem problem(sites, request.spec);
   SolveContext context(problem);
 
@@ -37,6 +40,13 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   out.proven_optimal = r.proven_optimal;
   out.iterations = r.iterations;
   out.duplicates = sites.duplicates;
+  if (learner) {
+    out.learning = options.learning;
+    out.learning_setting = describe(options.learning);
+    out.learning->episodes = options.effort > 0             ? options.effort
+                             : options.learning.episodes > 0 ? options.learning.episodes
+                                                             : default_episodes(problem.sites(), solver->name == "DOUBLE_Q_LEARNING" ? 2 : 1);
+  }
   if (out.proven_optimal) {
     out.lower_bound = out.length;
     out.bound_method = "proven_by_solver";

@@ -1,6 +1,7 @@
 // Behaviour of every registered solver, checked against Held-Karp (EXACT) on small instances.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <tuple>
@@ -347,6 +348,70 @@ TEST(QLearning, ReproducesTheStudyOnIty20) {
   }
 }
 
+// The study's published code trains with alpha 0.9, epsilon 0.7 and decay 0.999 for 2000 episodes
+// (learning_params.h); so set, both learners drive the study's reported ity_20 length to the
+// decimetre (11096.2) and mostly its ity_50 one (18360.3), which the text's setting, alpha
+// 0.01, does not reach in as many episodes
+TEST(QLearning, TheStudyCodesSettingDrivesItsReportedLengths) {
+  const SiteSet ity20 = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");
+  const SiteSet ity50 = load_sites(std::string(ROMIE_DATA_DIR) + "/ity/ity_50.csv");
+  for (const char* name : {"Q_LEARNING", "DOUBLE_Q_LEARNING"})
+    for (std::uint64_t seed : {1, 2, 3}) {
+      PlanRequest r = request(name, Objective::Open);
+      r.spec.metric = Metric::Deg1e5;
+      r.lower_bound = false;
+      r.options.seed = seed;
+      r.options.learning = study_code_params();
+      const PlanResult res = plan(ity20, r);
+      EXPECT_EQ(res.iterations, 2000) << name;
+      EXPECT_NEAR(res.length, 11096.2, 0.05) << name << " seed " << seed;
+      ASSERT_TRUE(res.learning);
+      EXPECT_EQ(res.learning_setting, "study-code");
+      // on ity_50 seeds 2 and 3 drive it exactly, seed 1 1.6 % (Q-learning) and 1.3 % above
+      const double l50 = plan(ity50, r).length;
+      if (seed > 1) {
+        EXPECT_NEAR(l50, 18360.3, 0.05) << name << " seed " << seed;
+      }
+      EXPECT_LE(l50, 18360.3 * 1.03) << name << " seed " << seed;
+    }
+  PlanRequest text = request("Q_LEARNING", Objective::Open);
+  text.spec.metric = Metric::Deg1e5;
+  text.lower_bound = false;
+  text.options.effort = 2000;
+  EXPECT_GT(plan(ity20, text).length, 11096.2 * 1.02);
+}
+
+TEST(QLearning, SettingsAreNamedAndTheirRangesChecked) {
+  EXPECT_EQ(describe(learning_setting("study-text")), "study-text");
+  EXPECT_EQ(describe(learning_setting("study-code")), "study-code");
+  EXPECT_EQ(learning_setting("study-code").alpha, 0.9);
+  EXPECT_EQ(learning_setting("study-code").episodes, 2000);
+  EXPECT_THROW(learning_setting("paper"), InputError);
+  QLearningParams p = study_code_params();
+  p.alpha = 0.5;
+  EXPECT_EQ(describe(p), "alpha 0.5, gamma 0.95, epsilon 0.7, decay 0.999, floor 0.01");
+  EXPECT_NO_THROW(check_learning_params(p));
+  for (auto bad : {&QLearningParams::alpha, &QLearningParams::epsilon_decay}) {
+    QLearningParams q;
+    q.*bad = 0;
+    EXPECT_THROW(check_learning_params(q), InputError);
+  }
+  for (auto bad : {&QLearningParams::alpha, &QLearningParams::gamma, &QLearningParams::epsilon,
+                   &QLearningParams::epsilon_decay, &QLearningParams::epsilon_min}) {
+    QLearningParams q;
+    q.*bad = std::nan("");
+    EXPECT_THROW(check_learning_params(q), InputError);
+    q.*bad = 1.01;
+    EXPECT_THROW(check_learning_params(q), InputError);
+  }
+  // plan() checks them for the learners only
+  PlanRequest r = request("Q_LEARNING", Objective::Open);
+  r.options.learning.gamma = -0.5;
+  EXPECT_THROW(plan(testing::random_planar(8, 1), r), InputError);
+  r.solver = "GREEDY_DESCENT";
+  EXPECT_NO_THROW(plan(testing::random_planar(8, 1), r));
+}
+
 // the default training, as updates per entry: Q-learning's one table 480 per entry, double
 // Q-learning's two tables 360 each (it updates one of them per step), both with a floor of
 // 30000 episodes per table; a run without --effort trains exactly that long
@@ -528,6 +593,21 @@ TEST(QLearning, ChoosesAsThePlainAlgorithmUnderOtherParameters) {
                   problem.tour_from_order(plain_q_learning(problem, twin, 3000, 5, prm)))
             << (twin ? "double " : "") << "Q-learning, alpha " << alpha << ", gamma " << gamma << ", from " << start;
       }
+}
+
+// and under the study code's setting (alpha 0.9, epsilon 0.7 decayed by 0.999), where entries
+// settle after a few updates and exploration lasts 4000 steps
+TEST(QLearning, ChoosesAsThePlainAlgorithmUnderTheStudyCodesSetting) {
+  const SiteSet sites = testing::random_planar(30, 9);
+  for (const auto& [objective, start] : {std::pair{Objective::Open, 0}, {Objective::Closed, 11}})
+    for (bool twin : {false, true}) {
+      ProblemSpec spec;
+      spec.objective = objective, spec.start = start;
+      const Problem problem(sites, spec);
+      EXPECT_EQ(learned_tour(problem, twin, 2000, 4, study_code_params()),
+                problem.tour_from_order(plain_q_learning(problem, twin, 2000, 4, study_code_params())))
+          << (twin ? "double " : "") << "Q-learning from " << start;
+    }
 }
 
 TEST(Registry, FindsNamesAndAliasesCaseInsensitively) {

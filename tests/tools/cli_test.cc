@@ -159,6 +159,13 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
       {"plan " + kIty20 + " --bound lp", "--bound: must be best or ascent, not 'lp'"},
       {"plan " + kIty20 + " --threads -2", "--threads: must be 0 (every core this process may use) or more"},
       {"bench-plan " + kIty20 + " --threads -1", "--threads: must be 0 (every core this process may use) or more"},
+      {"plan " + kIty20 + " --solver QL --alpha 0", "--alpha: must be in (0, 1], got 0"},
+      {"plan " + kIty20 + " --solver QL --alpha nan", "--alpha: must be a finite number, got nan"},
+      {"plan " + kIty20 + " --solver DQL --epsilon-decay 1.5", "--epsilon-decay: must be in (0, 1], got 1.5"},
+      {"plan " + kIty20 + " --solver QL --rl-params paper", "--rl-params: must be study-text or study-code, not 'paper'"},
+      {"plan " + kIty20 + " --solver GLS --rl-params study-code", "applies to Q_LEARNING and DOUBLE_Q_LEARNING, not GUIDED"},
+      {"plan " + kIty20 + " --gamma 0.5", "--gamma: the Q-learners' setting applies to Q_LEARNING and DOUBLE_Q_LEARNING, not the default"},
+      {"bench-plan " + kIty20 + " --solvers ILK --epsilon 0.5", "--epsilon: the Q-learners' setting needs Q_LEARNING or DOUBLE_Q_LEARNING"},
       {"plan", "SITES is required"},
       {"fly", "subcommand"},
   };
@@ -193,6 +200,34 @@ TEST(CliPlan, DuplicatesAreAllowedButReported) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find(":4: site 2 repeats site 0"), std::string::npos) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["duplicates"].size(), 1u);
+}
+
+// the Q-learners' setting: named (the study's text by default, or its published code), any value
+// overridden, and reported with the answer and in the benchmark's rows
+TEST(CliPlan, TheLearnersSettingIsChosenAndReported) {
+  const Result r = romie("plan " + kIty20 + " --solver QL --metric deg1e5 --objective open --rl-params study-code --no-bound");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["learning"]["setting"], "study-code");
+  EXPECT_EQ(j["learning"]["alpha"], 0.9);
+  EXPECT_EQ(j["learning"]["epsilon_decay"], 0.999);
+  EXPECT_EQ(j["learning"]["episodes"], 2000);
+  EXPECT_EQ(j["iterations"], 2000);
+  EXPECT_NEAR(j["length_m"].get<double>(), 11096.19, 0.01);
+  const Result custom = romie("plan " + kIty20 + " --solver DQL --objective open --rl-params study-code --alpha 0.5 --effort 300 --no-bound");
+  ASSERT_EQ(custom.code, 0) << custom.err;
+  const auto c = nlohmann::json::parse(custom.out);
+  EXPECT_EQ(c["learning"]["setting"], "alpha 0.5, gamma 0.95, epsilon 0.7, decay 0.999, floor 0.01");
+  EXPECT_EQ(c["learning"]["episodes"], 300);
+  const Result text = romie("plan " + kIty20 + " --solver QL --objective open --effort 100 --no-bound");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_EQ(nlohmann::json::parse(text.out)["learning"]["setting"], "study-text");
+  const Result none = romie("plan " + kIty20 + " --solver PCA --no-bound");
+  EXPECT_FALSE(nlohmann::json::parse(none.out).contains("learning"));
+  const Result bench = romie("bench-plan " + kIty20 + " --solvers QL,PCA --objective open --metric deg1e5 --rl-params study-code --repeats 1");
+  ASSERT_EQ(bench.code, 0) << bench.err;
+  EXPECT_NE(bench.out.find("| Q_LEARNING (study-code) | 1 | 11096.2 |"), std::string::npos) << bench.out;
+  EXPECT_NE(bench.out.find("| PATH_CHEAPEST_ARC | 1 |"), std::string::npos) << bench.out;
 }
 
 TEST(CliBenchPlan, PrintsOneRowPerSolverWithGaps) {
