@@ -147,10 +147,10 @@ std::vector<SolverInfo> make_registry() {
                "best admissible move; recently changed arcs are tabu", tabu_search});
   r.push_back({"GENERIC_TABU_SEARCH", {"GTS"}, F::Metaheuristic, false,
                "best admissible move; recently visited objective values are tabu", generic_tabu_search});
-  r.push_back({"Q_LEARNING", {"QL"}, F::ReinforcementLearning, true, "tabular Q-learning (the study's setting)",
+  r.push_back({"Q_LEARNING", {"QL"}, F::ReinforcementLearning, true, "tabular Q-learning (the study's text's setting; --rl-params)",
                [](const Problem& p, const SolveOptions& o, SolveContext&) { return q_learning(p, o, o.learning); }});
   r.push_back({"DOUBLE_Q_LEARNING", {"DQL"}, F::ReinforcementLearning, true,
-               "tabular double Q-learning (the study's setting)",
+               "tabular double Q-learning (the study's text's setting; --rl-params)",
                [](const Problem& p, const SolveOptions& o, SolveContext&) { return double_q_learning(p, o, o.learning); }});
   r.push_back({"EXACT", {"HELD_KARP", "HK"}, F::Exact, false, "Held-Karp dynamic programming (small sets)",
                [](const Problem& p, const SolveOptions&, SolveContext&) { return held_karp_exact(p); }});
