@@ -24,6 +24,7 @@ namespace romie::sim {
 
 struct MissionSettings {
   std::string solver;                       // empty: the planner's default
+  planner::QLearningParams learning;        // a Q-learner's setting (planner.rl_params; learning_params.h)
   planner::Objective objective = planner::Objective::Open;
   int start_site = 0;                       // the robot starts on this site
   double drill_time_s = 120;

@@ -130,11 +130,13 @@ class MissionRun {
     req.spec.metric = s_.sites.geographic() ? planner::Metric::Geodesic : planner::Metric::Planar;
     req.spec.start = s_.mission.start_site;
     req.options.seed = seed_;
+    req.options.learning = s_.mission.learning;
     req.lower_bound = false;
     const planner::PlanResult r = planner::plan(s_.sites, req);
     planned_length_m_ = r.length;
     solver_ = r.solver;
     event_plan_ = {{"solver", r.solver}, {"length_m", r.length}, {"order", r.order}};
+    if (r.learning) event_plan_["learning"] = r.learning_setting;
     return r.order;
   }
 
@@ -166,6 +168,7 @@ class MissionRun {
     req.spec.objective = back ? planner::Objective::Path : planner::Objective::Open;
     if (back) req.spec.end = set.size() - 1;
     req.options.seed = seed_ + static_cast<std::uint64_t>(replans_);
+    req.options.learning = s_.mission.learning;
     req.lower_bound = false;
     const planner::PlanResult r = planner::plan(set, req);
     std::vector<int> order;

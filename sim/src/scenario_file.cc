@@ -34,7 +34,7 @@ Scenario load_scenario(const std::string& path) {
   MissionSettings& m = s.mission;
   const YAML::Node planner_node = yaml::child(doc, doc.root, "planner", false);
   if (planner_node.IsDefined()) {
-    yaml::reject_unknown_keys(doc, planner_node, {"solver", "objective", "start_site"}, "planner");
+    yaml::reject_unknown_keys(doc, planner_node, {"solver", "objective", "start_site", "rl_params"}, "planner");
     m.solver = yaml::text(doc, planner_node, "solver", "");
     const std::string objective = yaml::text(doc, planner_node, "objective", "open");
     if (objective == "open") m.objective = planner::Objective::Open;
@@ -43,6 +43,14 @@ Scenario load_scenario(const std::string& path) {
     m.start_site = static_cast<int>(yaml::integer(doc, planner_node, "start_site", 0, 0, s.sites.size() - 1));
     if (!m.solver.empty() && !planner::find_solver(m.solver))
       yaml::fail(doc, planner_node["solver"], "planner.solver", "unknown solver '" + m.solver + "' (romie solvers lists them)");
+    // the Q-learners' setting by name: the study's text (their default) or its published code
+    const std::string rl = yaml::text(doc, planner_node, "rl_params", "study-text");
+    if (rl != "study-text" && rl != "study-code")
+      yaml::fail(doc, planner_node["rl_params"], "planner.rl_params", "expected study-text or study-code, not '" + rl + "'");
+    const planner::SolverInfo* info = m.solver.empty() ? nullptr : planner::find_solver(m.solver);
+    if (planner_node["rl_params"].IsDefined() && (!info || info->family != planner::SolverFamily::ReinforcementLearning))
+      yaml::fail(doc, planner_node["rl_params"], "planner.rl_params", "applies to the solvers Q_LEARNING and DOUBLE_Q_LEARNING only");
+    m.learning = planner::learning_setting(rl);
   }
   const YAML::Node mission = yaml::child(doc, doc.root, "mission", false);
   if (mission.IsDefined()) {

@@ -107,6 +107,29 @@ TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
   EXPECT_LE(r.metrics["time_to_complete_s"].get<double>(), 20.0 + 1e-9 + 40);  // the first drill (40 s) may end past it
 }
 
+// a scenario may order its sites with a Q-learner in the setting of the study's published code;
+// the plan event names the setting
+TEST(Mission, AQLearnerPlansInTheScenariosSetting) {
+  testing::TempDir dir;
+  std::string text = testing::read_file(kScenarios + "/wall-detour.yaml");
+  text.replace(text.find("time_cap_s: 1200"), 16, "time_cap_s: 5");
+  text.replace(text.find("../worlds"), 9, ROMIE_SOURCE_DIR "/worlds");
+  text.replace(text.find("../robot"), 8, ROMIE_SOURCE_DIR "/robot");
+  text.replace(text.find("wall-detour.sites.csv"), 21, kScenarios + "/wall-detour.sites.csv");
+  const std::string planner_line = "planner: {objective: open, start_site: 0}";
+  text.replace(text.find(planner_line), planner_line.size(), "planner: {solver: DOUBLE_Q_LEARNING, rl_params: study-code}");
+  const Scenario s = load_scenario(dir.write("ql.yaml", text));
+  EXPECT_EQ(s.mission.learning.alpha, 0.9);
+  EXPECT_EQ(s.mission.learning.episodes, 2000);
+  const RunRecord r = run_mission(s, 1);
+  ASSERT_EQ(count(r, "plan"), 1);
+  for (const auto& e : r.events)
+    if (e["type"] == "plan") {
+      EXPECT_EQ(e["solver"], "DOUBLE_Q_LEARNING");
+      EXPECT_EQ(e["learning"], "study-code");
+    }
+}
+
 TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
   testing::TempDir dir;
   const std::string head = std::string("name: t\nworld: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
@@ -119,6 +142,8 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
       {"planner: {solver: NOPE}\n", "unknown solver", 5},
       {"planner: {objective: sideways}\n", "planner.objective", 5},
       {"planner: {start_site: 7}\n", "start_site", 5},
+      {"planner: {solver: QL, rl_params: paper}\n", "planner.rl_params: expected study-text or study-code", 5},
+      {"planner: {solver: ILK, rl_params: study-code}\n", "applies to the solvers Q_LEARNING and DOUBLE_Q_LEARNING only", 5},
       {"mission:\n  drill_time_s: -3\n", "drill_time_s", 6},
       {"mission:\n  drilltime: 3\n", "unknown key", 6},
       {"sensing: {lidar_layers: 3, lidar_vertical_fov_deg: 0}\n", "vertical field of view", 5},
