@@ -8,6 +8,7 @@
 // (planner/BENCHMARK.md, "Beside the study").
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace romie::planner {
@@ -30,7 +31,9 @@ struct QLearningParams {
 // the setting of the study's text (the default) and of its published code
 QLearningParams study_text_params();
 QLearningParams study_code_params();
-// "study-text" or "study-code"; throws InputError naming --rl-params for any other name
+// "study-text" or "study-code"; nothing for any other name
+std::optional<QLearningParams> find_learning_setting(const std::string& name);
+// the same, throwing InputError naming --rl-params for any other name
 QLearningParams learning_setting(const std::string& name);
 // the setting's name when its hyper-parameters are one of the two (episodes aside), else its
 // values ("alpha 0.5, gamma 0.95, ...")

@@ -46,7 +46,6 @@ struct PlanResult {
   std::vector<std::pair<int, int>> duplicates;
   // a Q-learner's setting, its episodes those it was to train (effort, the setting's or the default)
   std::optional<QLearningParams> learning;
-  std::string learning_setting;  // describe() of it: study-text, study-code or its values
 };
 
 // throws InputError for an unknown solver, a spec that does not fit the sites, or a learner's

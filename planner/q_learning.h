@@ -19,6 +19,8 @@ namespace romie::planner {
 
 // the training episodes a learner with `tables` Q tables gets on `sites` sites by default
 long default_episodes(int sites, int tables);
+// the episodes a learner with `tables` Q tables trains: the effort, else the setting's, else the default
+long training_episodes(const SolveOptions& options, const QLearningParams& params, int sites, int tables);
 // the episode from which such a learner keeps its rows' leaders by default
 long default_lists_from(int sites, int tables);
 

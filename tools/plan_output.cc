@@ -62,7 +62,7 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   j["iterations"] = r.iterations;
   if (r.learning) {
     const planner::QLearningParams& l = *r.learning;
-    j["learning"] = {{"setting", r.learning_setting}, {"alpha", l.alpha},         {"gamma", l.gamma},
+    j["learning"] = {{"setting", planner::describe(l)}, {"alpha", l.alpha},         {"gamma", l.gamma},
                      {"epsilon", l.epsilon},          {"epsilon_decay", l.epsilon_decay}, {"epsilon_min", l.epsilon_min},
                      {"episodes", l.episodes}};
   }

@@ -30,9 +30,14 @@ QLearningParams study_code_params() {
   return p;
 }
 
-QLearningParams learning_setting(const std::string& name) {
+std::optional<QLearningParams> find_learning_setting(const std::string& name) {
   if (name == "study-text") return study_text_params();
   if (name == "study-code") return study_code_params();
+  return std::nullopt;
+}
+
+QLearningParams learning_setting(const std::string& name) {
+  if (const auto p = find_learning_setting(name)) return *p;
   throw InputError("--rl-params", 0, "must be study-text or study-code, not '" + name + "'");
 }
 

@@ -42,10 +42,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   out.duplicates = sites.duplicates;
   if (learner) {
     out.learning = options.learning;
-    out.learning_setting = describe(options.learning);
-    out.learning->episodes = options.effort > 0             ? options.effort
-                             : options.learning.episodes > 0 ? options.learning.episodes
-                                                             : default_episodes(problem.sites(), solver->name == "DOUBLE_Q_LEARNING" ? 2 : 1);
+    out.learning->episodes = training_episodes(options, options.learning, problem.sites(), solver->name == "DOUBLE_Q_LEARNING" ? 2 : 1);
   }
   if (out.proven_optimal) {
     out.lower_bound = out.length;

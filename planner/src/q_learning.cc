@@ -399,9 +399,7 @@ template <bool kWhole>
 SolveResult train(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
   Learner<kWhole> learner(problem, twin ? 2 : 1);
   std::mt19937_64 rng(options.seed);
-  const long episodes = options.effort > 0     ? options.effort
-                        : params.episodes > 0 ? params.episodes
-                                              : default_episodes(problem.sites(), twin ? 2 : 1);
+  const long episodes = training_episodes(options, params, problem.sites(), twin ? 2 : 1);
   const long list_from = params.lists_from >= 0 ? params.lists_from : default_lists_from(problem.sites(), twin ? 2 : 1);
   EpsilonGreedyCoin coin(params.epsilon, params.epsilon_decay, params.epsilon_min);
   FairCoin table_coin;
@@ -444,6 +442,10 @@ SolveResult learn(const Problem& problem, const SolveOptions& options, const QLe
 // within +0.9 % of the study (with Q-learning's old episodes it ran 6.4 % above it on ity_1000)
 long default_episodes(int sites, int tables) {
   return tables == 1 ? std::max(30000L, 480L * sites) : 2 * std::max(30000L, 360L * sites);
+}
+
+long training_episodes(const SolveOptions& options, const QLearningParams& params, int sites, int tables) {
+  return options.effort > 0 ? options.effort : params.episodes > 0 ? params.episodes : default_episodes(sites, tables);
 }
 
 // ten updates per entry on average, from measured pairs (one core, default episodes, open): from

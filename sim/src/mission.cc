@@ -136,7 +136,7 @@ class MissionRun {
     planned_length_m_ = r.length;
     solver_ = r.solver;
     event_plan_ = {{"solver", r.solver}, {"length_m", r.length}, {"order", r.order}};
-    if (r.learning) event_plan_["learning"] = r.learning_setting;
+    if (r.learning) event_plan_["learning"] = planner::describe(*r.learning);
     return r.order;
   }
 

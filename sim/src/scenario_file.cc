@@ -45,12 +45,13 @@ Scenario load_scenario(const std::string& path) {
       yaml::fail(doc, planner_node["solver"], "planner.solver", "unknown solver '" + m.solver + "' (romie solvers lists them)");
     // the Q-learners' setting by name: the study's text (their default) or its published code
     const std::string rl = yaml::text(doc, planner_node, "rl_params", "study-text");
-    if (rl != "study-text" && rl != "study-code")
+    const auto learning = planner::find_learning_setting(rl);
+    if (!learning)
       yaml::fail(doc, planner_node["rl_params"], "planner.rl_params", "expected study-text or study-code, not '" + rl + "'");
     const planner::SolverInfo* info = m.solver.empty() ? nullptr : planner::find_solver(m.solver);
     if (planner_node["rl_params"].IsDefined() && (!info || info->family != planner::SolverFamily::ReinforcementLearning))
       yaml::fail(doc, planner_node["rl_params"], "planner.rl_params", "applies to the solvers Q_LEARNING and DOUBLE_Q_LEARNING only");
-    m.learning = planner::learning_setting(rl);
+    m.learning = *learning;
   }
   const YAML::Node mission = yaml::child(doc, doc.root, "mission", false);
   if (mission.IsDefined()) {

@@ -366,7 +366,7 @@ TEST(QLearning, TheStudyCodesSettingDrivesItsReportedLengths) {
       EXPECT_EQ(res.iterations, 2000) << name;
       EXPECT_NEAR(res.length, 11096.2, 0.05) << name << " seed " << seed;
       ASSERT_TRUE(res.learning);
-      EXPECT_EQ(res.learning_setting, "study-code");
+      EXPECT_EQ(describe(*res.learning), "study-code");
       // on ity_50 seeds 2 and 3 drive it exactly, seed 1 1.6 % (Q-learning) and 1.3 % above
       const double l50 = plan(ity50, r).length;
       if (seed > 1) {
