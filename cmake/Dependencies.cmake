@@ -20,6 +20,8 @@ add_library(LEMON::lemon ALIAS romie_dep_lemon)
 if(ROMIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# the micro-benchmarks (target `bench`)
+find_package(benchmark REQUIRED CONFIG)
 
 # Physics: Bullet in double precision (the Debian -float64 build): a field spans kilometres and
 # single precision would leave ~0.1 mm steps in positions 2 km from the origin.

@@ -4,3 +4,9 @@ target_link_libraries(romie_tools PUBLIC romie::planner romie::robot romie::sim 
 
 add_executable(romie romie.cc)
 target_link_libraries(romie PRIVATE romie_tools CLI11::CLI11)
+
+# micro-benchmarks that print figures (Google Benchmark); `cmake --build build --target bench`
+add_executable(bench_learning_step bench_learning_step.cc)
+target_link_libraries(bench_learning_step PRIVATE romie::planner benchmark::benchmark)
+target_compile_definitions(bench_learning_step PRIVATE ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data/ity")
+add_custom_target(bench DEPENDS bench_learning_step)
