@@ -35,3 +35,13 @@ target_compile_definitions(romie_tests PRIVATE
   ROMIE_BINARY="$<TARGET_FILE:romie>")
 add_dependencies(romie_tests romie)
 gtest_discover_tests(romie_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# the micro-benchmark of target `bench` runs and prints its figures (one training and the choice
+# alone, briefly): it fails if it cannot find its data or the study's row
+add_test(NAME BenchLearningStep.PrintsItsFigures
+  COMMAND bench_learning_step "--benchmark_filter=Training/ity_20/Q_LEARNING|GreedyChoiceAlone/20"
+          --benchmark_min_time=0.01)
+set_tests_properties(BenchLearningStep.PrintsItsFigures PROPERTIES
+  PASS_REGULAR_EXPRESSION "Training/ity_20/Q_LEARNING/2500.*budget_per_step=.*per_step=.*GreedyChoiceAlone/20.*per_step="
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
+  TIMEOUT 60)
