@@ -1,4 +1,4 @@
-add_library(romie_tools bench_physics.cc bench_plan.cc plan_output.cc run_output.cc world_summary.cc)
+add_library(romie_tools bench_physics.cc bench_plan.cc csv_table.cc plan_output.cc run_output.cc world_summary.cc)
 target_include_directories(romie_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(romie_tools PUBLIC romie::planner romie::robot romie::sim nlohmann_json::nlohmann_json)
 
@@ -7,6 +7,6 @@ target_link_libraries(romie PRIVATE romie_tools CLI11::CLI11)
 
 # micro-benchmarks that print figures (Google Benchmark); `cmake --build build --target bench`
 add_executable(bench_learning_step bench_learning_step.cc)
-target_link_libraries(bench_learning_step PRIVATE romie::planner benchmark::benchmark)
+target_link_libraries(bench_learning_step PRIVATE romie_tools benchmark::benchmark)
 target_compile_definitions(bench_learning_step PRIVATE ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data/ity")
 add_custom_target(bench DEPENDS bench_learning_step)

@@ -15,16 +15,14 @@
 // takes longer than budget_per_step, no learner that computes its steps with it meets the target.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <map>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "planner/whole_row_order.h"
+#include "tools/csv_table.h"
 
 namespace {
 
@@ -37,15 +35,9 @@ struct StudyRow {
   double length = 0, time_s = 0;
 };
 StudyRow study_row(const std::string& method, const std::string& set) {
-  std::ifstream in(data_file("study_results.csv"));
-  std::string line;
-  std::getline(in, line);  // method,dataset,tour_length,gap_to_best_pct,time_s,...
-  while (std::getline(in, line)) {
-    std::vector<std::string> cell;
-    std::stringstream row(line);
-    for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
-    if (cell.size() > 4 && cell[0] == method && cell[1] == set) return {std::stod(cell[2]), std::stod(cell[4])};
-  }
+  for (const auto& row : romie::tools::read_table(data_file("study_results.csv"), nullptr))
+    if (row.count("method") && row.at("method") == method && row.at("dataset") == set)
+      return {std::stod(row.at("tour_length")), std::stod(row.at("time_s"))};
   return {};
 }
 

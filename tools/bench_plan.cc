@@ -2,49 +2,19 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 #include "planner/input_error.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
+#include "tools/csv_table.h"
 
 namespace romie::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string cell;
-  while (std::getline(in, cell, sep)) out.push_back(cell);
-  return out;
-}
-
-// rows of a small CSV with a header, as maps; empty when the file is absent, unless an option
-// named it (`option`, else null), which is bad input
-std::vector<std::map<std::string, std::string>> read_table(const std::string& path, const char* option) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  if (!in && option) throw InputError(path, 0, std::string("cannot open file (") + option + ")");
-  if (!in) return rows;
-  std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const auto header = split(line, ',');
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto cells = split(line, ',');
-    std::map<std::string, std::string> row;
-    for (size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 double mean_of(const std::vector<double>& v) {
   double s = 0;
