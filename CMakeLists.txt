@@ -25,6 +25,7 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(robot)
 add_subdirectory(sim)

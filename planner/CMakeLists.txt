@@ -31,7 +31,7 @@ target_include_directories(romie_planner PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(src/q_learning.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-O3")
 find_package(Threads REQUIRED)
 target_link_libraries(romie_planner
-  PUBLIC GeographicLib::GeographicLib
+  PUBLIC romie::common GeographicLib::GeographicLib
   PRIVATE LEMON::lemon nlohmann_json::nlohmann_json Threads::Threads)
 if(ROMIE_SANITIZE)
   # GCC 12 reports a false -Wmaybe-uninitialized inside LEMON's containers when instrumented

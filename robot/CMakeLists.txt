@@ -3,10 +3,9 @@ add_library(romie_robot
   src/drive_model.cc
   src/robot_description.cc
   src/urdf_tree.cc
-  src/yaml_reader.cc
 )
 add_library(romie::robot ALIAS romie_robot)
 target_include_directories(romie_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(romie_robot
-  PUBLIC romie::planner Bullet::Bullet Eigen3::Eigen yaml-cpp
+  PUBLIC romie::common Bullet::Bullet Eigen3::Eigen
   PRIVATE urdfdom::urdfdom)

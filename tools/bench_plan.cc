@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "tools/csv_table.h"

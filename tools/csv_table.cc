@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::tools {
 namespace {

@@ -7,7 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "planner/input_error.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
 
 namespace romie::tools {
 namespace {
@@ -71,23 +72,6 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   for (const auto& [a, b] : r.duplicates) dups.push_back({a, b});
   j["duplicates"] = dups;
   return j;
-}
-
-void write_file_atomically(const std::string& path, const std::string& text, const std::string& option) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(option, 0, "cannot write " + path);
-    out << text;
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw InputError(option, 0, "cannot write " + path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(option, 0, "cannot write " + path);
-  }
 }
 
 void check_output_folder(const std::string& path, const std::string& option) {

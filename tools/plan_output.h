@@ -17,9 +17,6 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
 void write_plan(const std::string& path, const planner::PlanResult& r, const planner::SiteSet& sites,
                 const nlohmann::json& answer);
 
-// writes `text` to `path` atomically (temporary file, then rename)
-void write_file_atomically(const std::string& path, const std::string& text, const std::string& option);
-
 // throws InputError naming `option` unless the folder `path` would be written in exists: checked
 // before the work whose answer it is to hold, not after
 void check_output_folder(const std::string& path, const std::string& option);

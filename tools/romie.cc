@@ -18,7 +18,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "planner/input_error.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "robot/robot_description.h"
@@ -212,7 +213,7 @@ int run_bench_plan(const BenchArgs& a) {
   c.reference = a.reference;
   const auto rows = tools::run_bench(c);
   const std::string table = tools::bench_markdown(rows);
-  if (!a.markdown.empty()) tools::write_file_atomically(a.markdown, table, "--markdown");
+  if (!a.markdown.empty()) write_file_atomically(a.markdown, table, "--markdown");
   std::cout << table;
   return 0;
 }

@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "planner/input_error.h"
+#include "common/atomic_file.h"
+#include "common/input_error.h"
 #include "tools/plan_output.h"
 
 namespace romie::tools {

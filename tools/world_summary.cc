@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/sites.h"
 
 namespace romie::tools {

@@ -3,7 +3,7 @@
 #include <tuple>
 
 #include "planner/construction.h"
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::planner {
 namespace {

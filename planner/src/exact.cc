@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::planner {
 

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::planner {
 namespace {

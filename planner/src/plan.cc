@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/q_learning.h"
 
 namespace romie::planner {

@@ -5,7 +5,7 @@
 #include <GeographicLib/Geodesic.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::planner {
 

@@ -10,7 +10,7 @@
 
 #include "planner/exploration.h"
 #include "planner/greedy_prefix.h"
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/row_leaders.h"
 #include "planner/row_max.h"
 #include "planner/whole_row_order.h"

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::planner {
 namespace {

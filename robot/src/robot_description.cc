@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/input_error.h"
-#include "robot/yaml_reader.h"
+#include "common/input_error.h"
+#include "common/yaml_reader.h"
 #include "urdf_tree.h"
 
 namespace romie::robot {

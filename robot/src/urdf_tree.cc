@@ -8,7 +8,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::robot::detail {
 

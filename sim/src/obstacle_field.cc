@@ -3,7 +3,7 @@
 #include <random>
 #include <unordered_map>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "sim/world_description.h"
 
 namespace romie::sim {

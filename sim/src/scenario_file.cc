@@ -1,7 +1,7 @@
 // scenarios/*.yaml -> Scenario (format in scenarios/README.md)
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/solver.h"
-#include "robot/yaml_reader.h"
+#include "common/yaml_reader.h"
 #include "sim/scenario.h"
 
 namespace romie::sim {

@@ -3,9 +3,9 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/sites.h"
-#include "robot/yaml_reader.h"
+#include "common/yaml_reader.h"
 #include "sim/world_description.h"
 
 namespace romie::sim {

@@ -3,7 +3,7 @@
 #include <GeographicLib/Geodesic.hpp>
 #include <gtest/gtest.h>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "test_sites.h"
 
 namespace romie::planner {

@@ -11,7 +11,7 @@
 #include "planner/construction.h"
 #include "planner/exact.h"
 #include "planner/exploration.h"
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/lin_kernighan.h"
 #include "planner/plan.h"
 #include "planner/problem.h"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "temp_files.h"
 
 namespace romie::robot {

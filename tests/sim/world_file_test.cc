@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 #include "planner/sites.h"
 #include "temp_files.h"
 

@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "planner/input_error.h"
+#include "common/input_error.h"
 
 namespace romie::yaml {
 
