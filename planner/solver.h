@@ -117,5 +117,8 @@ const std::vector<SolverInfo>& solvers();
 const SolverInfo* find_solver(const std::string& name);
 // the solver used when none is named
 const SolverInfo& default_solver();
+// true if `name` (a name or alias; empty: the default solver) is a Q-learner, the solvers a
+// learning setting applies to
+bool is_q_learner(const std::string& name);
 
 }  // namespace romie::planner

@@ -1,17 +1,58 @@
-add_library(romie_sim
-  src/contact_monitor.cc
-  src/grid_planner.cc
-  src/lidar.cc
-  src/local_grid.cc
-  src/mission.cc
-  src/obstacle_field.cc
-  src/occupancy_map.cc
-  src/path_follower.cc
-  src/physics_world.cc
-  src/scenario_file.cc
-  src/sim_clock.cc
-  src/world_file.cc
+# sim/ in layers, one library each, dependencies pointing down: world <- perception <- navigation
+# <- mission <- report. romie::sim is all of them.
+add_library(romie_sim_world
+  world/src/contact_monitor.cc
+  world/src/obstacle_field.cc
+  world/src/physics_world.cc
+  world/src/sim_clock.cc
+  world/src/world_file.cc
 )
+add_library(romie::sim_world ALIAS romie_sim_world)
+target_include_directories(romie_sim_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(romie_sim_world PUBLIC romie::robot romie::common Bullet::Bullet Eigen3::Eigen PRIVATE GeographicLib::GeographicLib yaml-cpp)
+
+add_library(romie_sim_perception
+  perception/src/lidar.cc
+  perception/src/occupancy_map.cc
+)
+add_library(romie::sim_perception ALIAS romie_sim_perception)
+target_link_libraries(romie_sim_perception PUBLIC romie::sim_world PRIVATE octomap::octomap)
+
+add_library(romie_sim_navigation
+  navigation/src/grid_planner.cc
+  navigation/src/local_grid.cc
+  navigation/src/path_follower.cc
+  navigation/src/registry.cc
+  navigation/src/turn_guard.cc
+)
+add_library(romie::sim_navigation ALIAS romie_sim_navigation)
+target_link_libraries(romie_sim_navigation PUBLIC romie::robot Eigen3::Eigen PRIVATE octomap::octomap)
+
+add_library(romie_sim_mission
+  mission/src/drive_leg.cc
+  mission/src/events.cc
+  mission/src/executive.cc
+  mission/src/leg.cc
+  mission/src/metrics.cc
+  mission/src/route_planning.cc
+  mission/src/run_state.cc
+  mission/src/scenario_file.cc
+  mission/src/scheduler.cc
+  mission/src/site_outcome.cc
+)
+add_library(romie::sim_mission ALIAS romie_sim_mission)
+target_link_libraries(romie_sim_mission
+  PUBLIC romie::sim_world romie::sim_perception romie::sim_navigation romie::planner nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
+
+add_library(romie_sim_report
+  report/src/progress.cc
+  report/src/route_geojson.cc
+  report/src/run_directory.cc
+)
+add_library(romie::sim_report ALIAS romie_sim_report)
+target_link_libraries(romie_sim_report PUBLIC romie::sim_mission)
+
+add_library(romie_sim INTERFACE)
 add_library(romie::sim ALIAS romie_sim)
-target_include_directories(romie_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(romie_sim PUBLIC romie::robot romie::planner Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE octomap::octomap GeographicLib::GeographicLib yaml-cpp)
+target_link_libraries(romie_sim INTERFACE romie::sim_world romie::sim_perception romie::sim_navigation romie::sim_mission romie::sim_report)

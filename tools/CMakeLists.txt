@@ -1,6 +1,7 @@
-add_library(romie_tools bench_physics.cc bench_plan.cc csv_table.cc plan_output.cc run_output.cc world_summary.cc)
+add_library(romie_tools bench_physics.cc bench_plan.cc cli_options.cc csv_table.cc plan_output.cc world_summary.cc
+  cmd_bench_physics.cc cmd_bench_plan.cc cmd_plan.cc cmd_run.cc cmd_solvers.cc cmd_world.cc)
 target_include_directories(romie_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(romie_tools PUBLIC romie::planner romie::robot romie::sim nlohmann_json::nlohmann_json)
+target_link_libraries(romie_tools PUBLIC romie::planner romie::robot romie::sim nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(romie romie.cc)
 target_link_libraries(romie PRIVATE romie_tools CLI11::CLI11)

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "robot/robot_description.h"
-#include "sim/physics_world.h"
-#include "sim/world_description.h"
+#include "sim/world/physics_world.h"
+#include "sim/world/world_description.h"
 
 namespace romie::tools {
 

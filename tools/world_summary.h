@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "robot/robot_description.h"
-#include "sim/world_description.h"
+#include "sim/world/world_description.h"
 
 namespace romie::tools {
 

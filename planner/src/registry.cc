@@ -183,6 +183,11 @@ const std::vector<SolverInfo>& solvers() {
   return registry;
 }
 
+bool is_q_learner(const std::string& name) {
+  const SolverInfo* info = name.empty() ? &default_solver() : find_solver(name);
+  return info && info->family == SolverFamily::ReinforcementLearning;
+}
+
 const SolverInfo* find_solver(const std::string& name) {
   const std::string key = upper(name);
   for (const auto& s : solvers()) {

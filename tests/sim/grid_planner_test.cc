@@ -1,4 +1,4 @@
-#include "sim/grid_planner.h"
+#include "sim/navigation/grid_planner.h"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "sim/lidar.h"
+#include "sim/perception/lidar.h"
 
 #include <cmath>
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
-#include "sim/physics_world.h"
+#include "sim/world/physics_world.h"
 
 namespace romie::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/mission.h"
+#include "sim/mission/mission.h"
 
 #include <map>
 

@@ -1,4 +1,4 @@
-#include "sim/occupancy_map.h"
+#include "sim/perception/occupancy_map.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "sim/path_follower.h"
+#include "sim/navigation/path_follower.h"
 
 #include <cmath>
 

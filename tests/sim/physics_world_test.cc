@@ -1,4 +1,4 @@
-#include "sim/physics_world.h"
+#include "sim/world/physics_world.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "sim/world_description.h"
+#include "sim/world/world_description.h"
 
 #include <cmath>
 

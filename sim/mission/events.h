@@ -1,0 +1,81 @@
+// The events of a run, one type each, in time order: what events.jsonl holds (one object a line)
+// and what observers are told. Each has one to_json; nothing else writes an event.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/mission/site_outcome.h"
+
+namespace romie::sim {
+
+struct PlanEvent {  // the first visiting order
+  std::string solver;
+  double length_m = 0;
+  std::vector<int> order;
+  std::optional<std::string> learning;  // a Q-learner's setting, by name
+};
+struct MissionStartEvent {
+  std::size_t sites = 0, obstacles = 0;
+  int start_site = 0;
+};
+struct LegStartEvent {
+  int site = -1;
+  double distance_m = 0;  // straight line from where the leg starts
+};
+struct DrillStartEvent {
+  int site = -1;
+  double position_error_m = 0;
+};
+struct DrillEndEvent {
+  int site = -1;
+  int drill_stops = 0;  // so far, this one included
+};
+struct SkipEvent {
+  int site = -1;
+  SkipReason reason;
+};
+struct ReplanEvent {  // the remaining sites re-ordered after a skip
+  int skipped_site = -1;
+  std::vector<int> order;
+  std::optional<double> length_m;  // absent when one site was left and nothing was planned
+};
+struct CollisionEvent {
+  int obstacle = -1;
+  std::string obstacle_name, robot_part;
+};
+struct StuckEvent {
+  int site = -1;
+  double distance_m = 0;  // to the site
+};
+struct RecoveryEvent {
+  int site = -1;
+  int attempt = 0;
+  bool backed_up = false;
+};
+struct ReturnStartEvent {};
+struct MissionEndEvent {
+  EndReason end;
+};
+
+using EventData = std::variant<PlanEvent, MissionStartEvent, LegStartEvent, DrillStartEvent, DrillEndEvent, SkipEvent, ReplanEvent,
+                               CollisionEvent, StuckEvent, RecoveryEvent, ReturnStartEvent, MissionEndEvent>;
+
+struct Event {
+  double t = 0;  // simulated seconds
+  EventData data;
+
+  // the `type` written with it: plan, mission_start, leg_start, drill_start, drill_end, skip,
+  // replan, collision, stuck, recovery, return_start, mission_end
+  const char* type() const;
+  nlohmann::json to_json() const;
+  template <class T>
+  const T* as() const { return std::get_if<T>(&data); }
+};
+
+}  // namespace romie::sim

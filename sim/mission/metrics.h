@@ -1,0 +1,47 @@
+// The figures of a finished run: what metrics.json holds (DESIGN.md's keys and more). One
+// to_json; wall-clock figures are kept apart from the simulated ones, which alone are
+// deterministic.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/mission/site_outcome.h"
+
+namespace romie::sim {
+
+// wall time spent per component, for the report (never read by the simulation)
+struct WallTimes {
+  double physics = 0, lidar = 0, mapping = 0, local_planning = 0, control = 0, route_planning = 0;
+};
+
+struct Metrics {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool completed = false;
+  EndReason end;
+  double time_to_complete_s = 0;  // simulated, at the end of the run
+  int drill_stops = 0;
+  std::size_t sites_total = 0;
+  std::vector<SiteOutcome> sites;  // in the order the robot handled them
+  double distance_driven_m = 0, planned_length_m = 0;
+  std::string solver;
+  int collisions = 0;
+  double min_clearance_m = 0;
+  int replans = 0, recoveries = 0;
+  long local_plans = 0, lidar_scans = 0, map_insertions = 0, physics_steps = 0;
+  double driving_time_s = 0;  // stepped time; the rest is drilling
+  std::size_t obstacles = 0;
+  double wall_time_s = 0;
+  WallTimes wall_breakdown;
+
+  std::size_t sites_skipped() const;
+  double real_time_factor() const { return wall_time_s > 0 ? time_to_complete_s / wall_time_s : 0.0; }
+  nlohmann::json to_json() const;
+};
+
+}  // namespace romie::sim

@@ -1,0 +1,39 @@
+// A scenario: which world, robot and sites, how the planner orders them, and the mission's
+// rules (drill time, tolerances, caps). Read once from scenarios/*.yaml; immutable. A run is a
+// function of its scenario and seed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/sites.h"
+#include "robot/robot_description.h"
+#include "sim/mission/mission_settings.h"
+#include "sim/navigation/navigation_settings.h"
+#include "sim/perception/mapping_settings.h"
+#include "sim/world/physics_settings.h"
+#include "sim/world/world_description.h"
+
+namespace romie::sim {
+
+struct Scenario {
+  std::string path, name;
+  WorldDescription world;
+  robot::RobotDescription robot;
+  planner::SiteSet sites;
+  std::vector<Eigen::Vector2d> sites_xy;    // local metres in the world's frame
+  std::uint64_t seed = 1;
+  MissionSettings mission;
+  PhysicsSettings physics;
+  MappingSettings mapping;
+  NavigationSettings navigation;
+};
+
+// parse a scenario file and everything it names; throws InputError naming file, line and key
+// (including sites that are outside the world's ground or given in lat/lon for a planar world)
+Scenario load_scenario(const std::string& path);
+
+}  // namespace romie::sim

@@ -1,0 +1,45 @@
+// What became of a site, and why a run ended: typed outcomes with their reasons (Nav2's
+// missed_waypoints: a site that fails is recorded with its cause, never dropped).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace romie::sim {
+
+enum class SiteStatus { Drilled, Skipped };
+const char* to_string(SiteStatus s);  // "drilled", "skipped"
+
+// why a site was given up
+enum class SkipCause {
+  GoalBlocked,  // the site is inside or against a sensed obstacle
+  BoxedIn,      // no path for the patience: the robot is boxed in
+  Enclosed,     // no path for the patience: the site is enclosed by sensed obstacles
+  Stuck,        // no progress after the allowed recoveries
+  Timeout,      // the leg's time ran out
+};
+
+struct SkipReason {
+  SkipCause cause = SkipCause::Timeout;
+  long amount = 0;  // Stuck: recoveries made; Timeout: the leg's allowance in whole seconds
+  // the sentence written to events and metrics ("timeout: not there after 160 s")
+  std::string text() const;
+};
+
+struct SiteOutcome {
+  int site = -1;
+  SiteStatus status = SiteStatus::Drilled;
+  std::optional<SkipReason> skip;  // set when skipped
+  double time_s = 0;               // when it was drilled or skipped
+  double arrival_error_m = 0;      // base_link's distance from the site when the drill started
+};
+
+enum class EndCause { AllSitesDone, TimeCap, ReturnFailed };
+
+struct EndReason {
+  EndCause cause = EndCause::AllSitesDone;
+  std::optional<SkipReason> return_failure;  // ReturnFailed: why the way back was given up
+  std::string text() const;                  // "all_sites_done", "time_cap", "return_failed: ..."
+};
+
+}  // namespace romie::sim

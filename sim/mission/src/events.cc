@@ -1,0 +1,61 @@
+#include "sim/mission/events.h"
+
+namespace romie::sim {
+
+namespace {
+
+using nlohmann::json;
+
+struct TypeName {
+  const char* operator()(const PlanEvent&) const { return "plan"; }
+  const char* operator()(const MissionStartEvent&) const { return "mission_start"; }
+  const char* operator()(const LegStartEvent&) const { return "leg_start"; }
+  const char* operator()(const DrillStartEvent&) const { return "drill_start"; }
+  const char* operator()(const DrillEndEvent&) const { return "drill_end"; }
+  const char* operator()(const SkipEvent&) const { return "skip"; }
+  const char* operator()(const ReplanEvent&) const { return "replan"; }
+  const char* operator()(const CollisionEvent&) const { return "collision"; }
+  const char* operator()(const StuckEvent&) const { return "stuck"; }
+  const char* operator()(const RecoveryEvent&) const { return "recovery"; }
+  const char* operator()(const ReturnStartEvent&) const { return "return_start"; }
+  const char* operator()(const MissionEndEvent&) const { return "mission_end"; }
+};
+
+// each event's own fields (t and type are added by Event::to_json)
+struct Fields {
+  json operator()(const PlanEvent& e) const {
+    json j = {{"solver", e.solver}, {"length_m", e.length_m}, {"order", e.order}};
+    if (e.learning) j["learning"] = *e.learning;
+    return j;
+  }
+  json operator()(const MissionStartEvent& e) const { return {{"sites", e.sites}, {"obstacles", e.obstacles}, {"start_site", e.start_site}}; }
+  json operator()(const LegStartEvent& e) const { return {{"site", e.site}, {"distance_m", e.distance_m}}; }
+  json operator()(const DrillStartEvent& e) const { return {{"site", e.site}, {"position_error_m", e.position_error_m}}; }
+  json operator()(const DrillEndEvent& e) const { return {{"site", e.site}, {"drill_stops", e.drill_stops}}; }
+  json operator()(const SkipEvent& e) const { return {{"site", e.site}, {"reason", e.reason.text()}}; }
+  json operator()(const ReplanEvent& e) const {
+    json j = {{"reason", "site " + std::to_string(e.skipped_site) + " skipped"}, {"remaining", e.order.size()}, {"order", e.order}};
+    if (e.length_m) j["length_m"] = *e.length_m;
+    return j;
+  }
+  json operator()(const CollisionEvent& e) const {
+    return {{"obstacle", e.obstacle}, {"obstacle_name", e.obstacle_name}, {"robot_part", e.robot_part}};
+  }
+  json operator()(const StuckEvent& e) const { return {{"site", e.site}, {"distance_m", e.distance_m}}; }
+  json operator()(const RecoveryEvent& e) const { return {{"site", e.site}, {"attempt", e.attempt}, {"backed_up", e.backed_up}}; }
+  json operator()(const ReturnStartEvent&) const { return json::object(); }
+  json operator()(const MissionEndEvent& e) const { return {{"end_reason", e.end.text()}}; }
+};
+
+}  // namespace
+
+const char* Event::type() const { return std::visit(TypeName{}, data); }
+
+nlohmann::json Event::to_json() const {
+  json j = std::visit(Fields{}, data);
+  j["t"] = t;
+  j["type"] = type();
+  return j;
+}
+
+}  // namespace romie::sim

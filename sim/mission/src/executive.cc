@@ -1,0 +1,140 @@
+#include <cmath>
+
+#include "sim/mission/mission.h"
+#include "sim/mission/route_planning.h"
+#include "sim/mission/run_state.h"
+#include "sim/mission/scheduler.h"
+#include "sim/mission/src/drive_leg.h"
+#include "sim/mission/wall_clock.h"
+
+namespace romie::sim {
+
+namespace {
+
+// the heading from the start site toward the first site to visit (0 when there is none)
+double first_heading(const Scenario& s, const std::vector<int>& order) {
+  const Eigen::Vector2d start = s.sites_xy[s.mission.start_site];
+  const Eigen::Vector2d first = order.size() > 1 ? s.sites_xy[order[1]] : start;
+  return (first - start).norm() > 1e-9 ? std::atan2(first.y() - start.y(), first.x() - start.x()) : 0.0;
+}
+
+// stop, lower the auger, drill, raise it: stationary, so the clock moves without physics
+void drill(RunState& s, Scheduler& scheduler, int site) {
+  scheduler.stop();
+  const double error = (s.position() - s.scenario.sites_xy[site]).norm();
+  scheduler.record(DrillStartEvent{site, error});
+  const robot::AugerParams& auger = s.scenario.robot.auger;
+  const double feed = auger.stroke_m / auger.feed_speed_mps;
+  scheduler.hold(feed);
+  s.physics->robot().place_auger(auger.stroke_m);
+  scheduler.hold(s.scenario.mission.drill_time_s);
+  scheduler.hold(feed);
+  s.physics->robot().place_auger(0);
+  scheduler.sample();
+  ++s.counters.drilled;
+  s.sites.push_back({site, SiteStatus::Drilled, std::nullopt, s.now_s(), error});
+  scheduler.record(DrillEndEvent{site, s.counters.drilled});
+}
+
+// give the site up and re-order what is left from here
+void skip(RunState& s, Scheduler& scheduler, int site, const SkipReason& why) {
+  s.sites.push_back({site, SiteStatus::Skipped, why, s.now_s(), 0});
+  scheduler.record(SkipEvent{site, why});
+  if (s.queue.empty()) return;
+  Replan r;
+  {
+    Stopwatch w(&s.wall.route_planning);
+    ++s.counters.replans;
+    r = replan_route(s.scenario, s.seed, s.counters.replans, s.position(), s.queue);
+  }
+  s.queue = r.order;
+  scheduler.record(ReplanEvent{site, r.order, r.length_m});
+}
+
+Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, double wall_s) {
+  const ContactMonitor& c = s.physics->contacts();
+  const SimClock& clock = s.physics->clock();
+  Metrics m;
+  m.scenario = s.scenario.name;
+  m.seed = s.seed;
+  m.completed = completed;
+  m.end = end;
+  m.time_to_complete_s = s.now_s();
+  m.drill_stops = s.counters.drilled;
+  m.sites_total = s.scenario.sites_xy.size();
+  m.sites = s.sites;
+  m.distance_driven_m = s.counters.distance_m;
+  m.planned_length_m = s.planned_length_m;
+  m.solver = s.solver;
+  m.collisions = c.collisions();
+  m.min_clearance_m = c.min_clearance_m();
+  m.replans = s.counters.replans;
+  m.recoveries = s.counters.recoveries;
+  m.local_plans = s.counters.local_plans;
+  m.lidar_scans = s.counters.lidar_scans;
+  m.map_insertions = s.map.insertions();
+  m.physics_steps = static_cast<long>(clock.steps());
+  m.driving_time_s = static_cast<double>(clock.steps()) * clock.step_s();
+  m.obstacles = s.obstacles.size();
+  m.wall_time_s = wall_s;
+  m.wall_breakdown = s.wall;
+  return m;
+}
+
+}  // namespace
+
+RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::vector<RunObserver*>& observers) {
+  const WallClock::time_point wall_start = WallClock::now();
+  const MissionSettings& m = scenario.mission;
+  RunState s(scenario, seed);
+  RoutePlan route;
+  {
+    Stopwatch w(&s.wall.route_planning);
+    route = plan_route(scenario, seed);
+  }
+  s.planned_order = route.order;
+  s.planned_length_m = route.length_m;
+  s.solver = route.solver;
+  s.start(first_heading(scenario, route.order));
+  Scheduler scheduler(s, observers);
+  const double v_max = m.max_speed_mps > 0 ? m.max_speed_mps : scenario.robot.limits.max_speed;
+  scheduler.record(PlanEvent{route.solver, route.length_m, route.order, route.learning});
+  scheduler.record(MissionStartEvent{scenario.sites_xy.size(), s.obstacles.size(), m.start_site});
+  scheduler.sample();
+
+  s.queue = route.order;
+  EndReason end;
+  while (!s.queue.empty()) {
+    const int site = s.queue.front();
+    s.queue.erase(s.queue.begin());
+    s.target_site = site;
+    const LegResult leg = drive_leg(s, scheduler, scenario.sites_xy[site], v_max);
+    s.target_site = -1;
+    if (leg.end == LegResult::End::TimeCap) {
+      end.cause = EndCause::TimeCap;
+      break;
+    }
+    if (leg.end == LegResult::End::Reached) drill(s, scheduler, site);
+    else skip(s, scheduler, site, *leg.reason);
+  }
+  if (end.cause == EndCause::AllSitesDone && m.returns_to_start()) {
+    scheduler.record(ReturnStartEvent{});
+    const LegResult back = drive_leg(s, scheduler, scenario.sites_xy[m.start_site], v_max);
+    if (back.end == LegResult::End::TimeCap) end.cause = EndCause::TimeCap;
+    else if (back.end == LegResult::End::Skipped) end = {EndCause::ReturnFailed, back.reason};
+    else scheduler.stop();
+  }
+  scheduler.sample();
+  scheduler.record(MissionEndEvent{end});
+  const bool completed = end.cause == EndCause::AllSitesDone;
+  RunRecord record;
+  record.metrics = metrics_of(s, end, completed, seconds_since(wall_start));
+  record.events = std::move(s.events);
+  record.trajectory = std::move(s.trajectory);
+  record.planned_order = s.planned_order;
+  record.sites = s.sites;
+  record.completed = completed;
+  return record;
+}
+
+}  // namespace romie::sim

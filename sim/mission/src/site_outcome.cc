@@ -1,0 +1,27 @@
+#include "sim/mission/site_outcome.h"
+
+namespace romie::sim {
+
+const char* to_string(SiteStatus s) { return s == SiteStatus::Drilled ? "drilled" : "skipped"; }
+
+std::string SkipReason::text() const {
+  switch (cause) {
+    case SkipCause::GoalBlocked: return "site inside or against a sensed obstacle";
+    case SkipCause::BoxedIn: return "no path: the robot is boxed in";
+    case SkipCause::Enclosed: return "no path: the site is enclosed by sensed obstacles";
+    case SkipCause::Stuck: return "stuck: no progress after " + std::to_string(amount) + " recoveries";
+    case SkipCause::Timeout: return "timeout: not there after " + std::to_string(amount) + " s";
+  }
+  return "unknown";
+}
+
+std::string EndReason::text() const {
+  switch (cause) {
+    case EndCause::AllSitesDone: return "all_sites_done";
+    case EndCause::TimeCap: return "time_cap";
+    case EndCause::ReturnFailed: return "return_failed: " + (return_failure ? return_failure->text() : std::string());
+  }
+  return "unknown";
+}
+
+}  // namespace romie::sim
