@@ -18,13 +18,16 @@ add_executable(romie_tests
   planner/whole_row_order_test.cc
   robot/drive_model_test.cc
   robot/robot_description_test.cc
-  sim/grid_planner_test.cc
-  sim/lidar_test.cc
-  sim/mission_test.cc
-  sim/occupancy_map_test.cc
-  sim/path_follower_test.cc
-  sim/physics_world_test.cc
-  sim/world_file_test.cc
+  sim/mission/events_test.cc
+  sim/mission/leg_test.cc
+  sim/mission/mission_test.cc
+  sim/mission/observer_test.cc
+  sim/navigation/grid_planner_test.cc
+  sim/navigation/path_follower_test.cc
+  sim/perception/lidar_test.cc
+  sim/perception/occupancy_map_test.cc
+  sim/world/physics_world_test.cc
+  sim/world/world_file_test.cc
   tools/cli_test.cc
 )
 target_include_directories(romie_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "sim/mission/mission.h"
 
+#include <algorithm>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -14,11 +15,12 @@ const std::string kScenarios = ROMIE_SOURCE_DIR "/scenarios";
 
 int count(const RunRecord& r, const std::string& type) {
   int n = 0;
-  for (const auto& e : r.events) n += e["type"] == type;
+  for (const Event& e : r.events) n += e.type() == type;
   return n;
 }
 
-nlohmann::json without_wall_times(nlohmann::json m) {
+nlohmann::json without_wall_times(const Metrics& metrics) {
+  nlohmann::json m = metrics.to_json();
   for (const char* k : {"wall_time_s", "real_time_factor", "wall_time_breakdown_s"}) m.erase(k);
   return m;
 }
@@ -27,29 +29,31 @@ TEST(Mission, ABlockedSiteIsSkippedWithItsReasonAndTheRestDrilled) {
   const Scenario s = load_scenario(kScenarios + "/blocked-site.yaml");
   const RunRecord r = run_mission(s, s.seed);
   EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.metrics["drill_stops"], 5);
-  EXPECT_EQ(r.metrics["sites_skipped"], 1);
-  ASSERT_EQ(r.metrics["skipped"].size(), 1u);
-  EXPECT_EQ(r.metrics["skipped"][0]["site"], 3);
-  EXPECT_FALSE(r.metrics["skipped"][0]["reason"].get<std::string>().empty());
-  EXPECT_EQ(r.metrics["collisions"], 0);
-  EXPECT_GE(r.metrics["replans"].get<int>(), 1);
+  EXPECT_EQ(r.metrics.drill_stops, 5);
+  EXPECT_EQ(r.metrics.sites_skipped(), 1);
+  const SiteOutcome& skipped = r.sites[std::find_if(r.sites.begin(), r.sites.end(), [](const SiteOutcome& o) { return o.status == SiteStatus::Skipped; }) - r.sites.begin()];
+  EXPECT_EQ(skipped.site, 3);
+  ASSERT_TRUE(skipped.skip.has_value());
+  EXPECT_EQ(skipped.skip->cause, SkipCause::Enclosed);  // the container is seen whole before the site is reached
+  EXPECT_EQ(r.metrics.to_json()["skipped"][0]["reason"], "no path: the site is enclosed by sensed obstacles");
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GE(r.metrics.replans, 1);
   EXPECT_EQ(count(r, "skip"), 1);
   EXPECT_GE(count(r, "replan"), 1);
   EXPECT_EQ(count(r, "drill_start"), 5);
   EXPECT_EQ(count(r, "drill_end"), 5);
   // every other site drilled, none twice
   std::vector<int> drilled;
-  for (const SiteRecord& site : r.sites)
-    if (site.outcome == SiteOutcome::Drilled) drilled.push_back(site.site);
+  for (const SiteOutcome& site : r.sites)
+    if (site.status == SiteStatus::Drilled) drilled.push_back(site.site);
   std::sort(drilled.begin(), drilled.end());
   EXPECT_EQ(drilled, (std::vector<int>{0, 1, 2, 4, 5}));
-  ASSERT_EQ(r.metrics["sites_in_order"].size(), 6u);
-  EXPECT_EQ(r.metrics["sites_in_order"][0]["site"], 0);
-  for (std::size_t i = 1; i < 6; ++i) EXPECT_GE(r.metrics["sites_in_order"][i]["t"].get<double>(), r.metrics["sites_in_order"][i - 1]["t"].get<double>());
+  ASSERT_EQ(r.metrics.sites.size(), 6u);
+  EXPECT_EQ(r.metrics.sites[0].site, 0);
+  for (std::size_t i = 1; i < 6; ++i) EXPECT_GE(r.metrics.sites[i].time_s, r.metrics.sites[i - 1].time_s);
   // drilling is stationary: the stepped time plus the drill holds is the whole time
   const double holds = 5 * (60 + 2 * s.robot.auger.stroke_m / s.robot.auger.feed_speed_mps);
-  EXPECT_NEAR(r.metrics["driving_time_s"].get<double>() + holds, r.metrics["time_to_complete_s"].get<double>(), 1.0);
+  EXPECT_NEAR(r.metrics.driving_time_s + holds, r.metrics.time_to_complete_s, 1.0);
 }
 
 TEST(Mission, SameScenarioAndSeedGiveIdenticalRuns) {
@@ -57,23 +61,23 @@ TEST(Mission, SameScenarioAndSeedGiveIdenticalRuns) {
   const RunRecord a = run_mission(s, 5), b = run_mission(s, 5);
   EXPECT_EQ(without_wall_times(a.metrics), without_wall_times(b.metrics));
   ASSERT_EQ(a.events.size(), b.events.size());
-  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i], b.events[i]) << i;
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i].to_json(), b.events[i].to_json()) << i;
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   EXPECT_EQ(a.trajectory.back().x, b.trajectory.back().x);
   // another seed is another run (lidar noise), with the same outcome
   const RunRecord c = run_mission(s, 6);
   EXPECT_NE(a.trajectory.back().x, c.trajectory.back().x);
-  EXPECT_EQ(c.metrics["drill_stops"], 5);
+  EXPECT_EQ(c.metrics.drill_stops, 5);
 }
 
 TEST(Mission, GoesRoundAWall) {
   const Scenario s = load_scenario(kScenarios + "/wall-detour.yaml");
   const RunRecord r = run_mission(s, s.seed);
   EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.metrics["drill_stops"], 2);
-  EXPECT_EQ(r.metrics["collisions"], 0);
-  EXPECT_GT(r.metrics["distance_driven_m"].get<double>(), 25.0);  // 20 m straight through the wall
-  EXPECT_GT(r.metrics["min_clearance_m"].get<double>(), 0.2);
+  EXPECT_EQ(r.metrics.drill_stops, 2);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(r.metrics.distance_driven_m, 25.0);  // 20 m straight through the wall
+  EXPECT_GT(r.metrics.min_clearance_m, 0.2);
 }
 
 TEST(Mission, AClosedRouteComesBackToTheStartPastTheBlockedSite) {
@@ -85,9 +89,9 @@ TEST(Mission, AClosedRouteComesBackToTheStartPastTheBlockedSite) {
   text.replace(text.find("blocked-site.sites.csv"), 22, kScenarios + "/blocked-site.sites.csv");
   const Scenario s = load_scenario(dir.write("closed.yaml", text));
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_TRUE(r.completed) << r.metrics["end_reason"];
-  EXPECT_EQ(r.metrics["drill_stops"], 5);
-  EXPECT_EQ(r.metrics["sites_skipped"], 1);
+  EXPECT_TRUE(r.completed) << r.metrics.end.text();
+  EXPECT_EQ(r.metrics.drill_stops, 5);
+  EXPECT_EQ(r.metrics.sites_skipped(), 1);
   EXPECT_EQ(count(r, "return_start"), 1);
   const TrajectorySample& end = r.trajectory.back();
   EXPECT_LT(std::hypot(end.x - s.sites_xy[0].x(), end.y - s.sites_xy[0].y()), s.mission.site_tolerance_m + 0.1);
@@ -108,8 +112,8 @@ TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
   const Scenario s = load_scenario(dir.write("capped.yaml", wall_detour_capped_at("20")));
   const RunRecord r = run_mission(s, 1);
   EXPECT_FALSE(r.completed);
-  EXPECT_EQ(r.metrics["end_reason"], "time_cap");
-  EXPECT_LE(r.metrics["time_to_complete_s"].get<double>(), 20.0 + 1e-9 + 40);  // the first drill (40 s) may end past it
+  EXPECT_EQ(r.metrics.end.cause, EndCause::TimeCap);
+  EXPECT_LE(r.metrics.time_to_complete_s, 20.0 + 1e-9 + 40);  // the first drill (40 s) may end past it
 }
 
 // a scenario may order its sites with a Q-learner in the setting of the study's published code;
@@ -124,10 +128,10 @@ TEST(Mission, AQLearnerPlansInTheScenariosSetting) {
   EXPECT_EQ(s.mission.learning.episodes, 2000);
   const RunRecord r = run_mission(s, 1);
   ASSERT_EQ(count(r, "plan"), 1);
-  for (const auto& e : r.events)
-    if (e["type"] == "plan") {
-      EXPECT_EQ(e["solver"], "DOUBLE_Q_LEARNING");
-      EXPECT_EQ(e["learning"], "study-code");
+  for (const Event& e : r.events)
+    if (const auto* plan = e.as<PlanEvent>()) {
+      EXPECT_EQ(plan->solver, "DOUBLE_Q_LEARNING");
+      EXPECT_EQ(plan->learning, "study-code");
     }
 }
 
@@ -148,6 +152,8 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
       {"mission:\n  drill_time_s: -3\n", "drill_time_s", 6},
       {"mission:\n  drilltime: 3\n", "unknown key", 6},
       {"sensing: {lidar_layers: 3, lidar_vertical_fov_deg: 0}\n", "vertical field of view", 5},
+      {"navigation: {local_planner: dwa}\n", "navigation.local_planner: unknown local planner 'dwa' (known: astar)", 5},
+      {"navigation:\n  controller: mpc\n", "navigation.controller: unknown controller 'mpc' (known: regulated_pure_pursuit)", 6},
   };
   for (const Case& c : cases) {
     const std::string path = dir.write("s.yaml", head + c.tail);
@@ -190,28 +196,28 @@ TEST(MissionLong, Ity20OpenDrillsEverySite) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-open.yaml");
   const RunRecord r = run_mission(s, s.seed);
   EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.metrics["drill_stops"], 20);
-  EXPECT_EQ(r.metrics["collisions"], 0);
-  EXPECT_EQ(r.metrics["sites_skipped"], 0);
+  EXPECT_EQ(r.metrics.drill_stops, 20);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_EQ(r.metrics.sites_skipped(), 0);
   // the robot drives about the planned route: not much longer, never shorter than its straight legs allow
-  EXPECT_LT(r.metrics["distance_driven_m"].get<double>(), 1.05 * r.metrics["planned_length_m"].get<double>());
+  EXPECT_LT(r.metrics.distance_driven_m, 1.05 * r.metrics.planned_length_m);
 }
 
 TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-boulders.yaml");
   const RunRecord r = run_mission(s, s.seed);
   EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.metrics["drill_stops"], 20);
-  EXPECT_EQ(r.metrics["collisions"], 0);
-  EXPECT_EQ(r.metrics["sites_skipped"], 0);
+  EXPECT_EQ(r.metrics.drill_stops, 20);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_EQ(r.metrics.sites_skipped(), 0);
 }
 
 TEST(MissionLong, DenseBoulderFieldWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/boulder-field.yaml");
   const RunRecord r = run_mission(s, s.seed);
   EXPECT_TRUE(r.completed);
-  EXPECT_EQ(r.metrics["drill_stops"], 7);
-  EXPECT_EQ(r.metrics["collisions"], 0);
+  EXPECT_EQ(r.metrics.drill_stops, 7);
+  EXPECT_EQ(r.metrics.collisions, 0);
 }
 
 }  // namespace
@@ -236,14 +242,14 @@ TEST(Mission, BlindToLowBouldersTheRobotRecoversOrSkipsWithinBounds) {
   EXPECT_GT(count(r, "collision"), 0);
   EXPECT_GT(count(r, "stuck"), 0);
   EXPECT_EQ(count(r, "stuck"), count(r, "recovery"));
-  EXPECT_EQ(r.metrics["drill_stops"].get<int>() + r.metrics["sites_skipped"].get<int>(), 7);
+  EXPECT_EQ(r.metrics.drill_stops + static_cast<int>(r.metrics.sites_skipped()), 7);
   // at most max_recoveries per leg: a stuck leg that runs out of them is skipped, with that reason
   std::map<int, int> per_site;
-  for (const auto& e : r.events)
-    if (e["type"] == "recovery") {
-      EXPECT_LE(++per_site[e["site"].get<int>()], s.mission.max_recoveries);
+  for (const Event& e : r.events)
+    if (const auto* recovery = e.as<RecoveryEvent>()) {
+      EXPECT_LE(++per_site[recovery->site], s.mission.max_recoveries);
     }
-  for (const auto& k : r.metrics["skipped"]) EXPECT_FALSE(k["reason"].get<std::string>().empty());
+  for (const SiteOutcome& o : r.sites) EXPECT_EQ(o.skip.has_value(), o.status == SiteStatus::Skipped);
 }
 
 }  // namespace
