@@ -21,7 +21,7 @@
 
 #include "planner/plan.h"
 #include "planner/sites.h"
-#include "planner/whole_row_order.h"
+#include "planner/src/learning/whole_row_order.h"
 #include "tools/csv_table.h"
 
 namespace {

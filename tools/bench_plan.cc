@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "planner/src/solve_context.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "tools/csv_table.h"

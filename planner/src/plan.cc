@@ -1,10 +1,11 @@
+#include "planner/src/solve_context.h"
 #include "planner/plan.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "planner/q_learning.h"
+#include "planner/src/learning/q_learning.h"
 
 namespace romie::planner {
 

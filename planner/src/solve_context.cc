@@ -1,9 +1,9 @@
 #include <algorithm>
 
-#include "planner/construction.h"
-#include "planner/lin_kernighan.h"
-#include "planner/neighbours.h"
-#include "planner/solver.h"
+#include "planner/src/construction/construction.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/tours/neighbours.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

@@ -1,4 +1,4 @@
-#include "planner/array_tour.h"
+#include "planner/src/tours/array_tour.h"
 
 #include <gtest/gtest.h>
 

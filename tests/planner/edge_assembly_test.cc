@@ -1,4 +1,4 @@
-#include "planner/edge_assembly.h"
+#include "planner/src/lin_kernighan/edge_assembly.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <set>
 #include <utility>
 
-#include "planner/lin_kernighan.h"
-#include "planner/solver.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/solve_context.h"
 #include "test_sites.h"
 #include "test_tours.h"
 

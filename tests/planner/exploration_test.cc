@@ -1,4 +1,4 @@
-#include "planner/exploration.h"
+#include "planner/src/learning/exploration.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/held_karp_bound.h"
+#include "planner/src/bounds/held_karp_bound.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 
 #include "planner/plan.h"
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 #include "test_sites.h"
 
 namespace romie::planner {

@@ -1,4 +1,4 @@
-#include "planner/kicks.h"
+#include "planner/src/lin_kernighan/kicks.h"
 
 #include <algorithm>
 #include <array>
@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/construction.h"
-#include "planner/neighbours.h"
+#include "planner/src/construction/construction.h"
+#include "planner/src/tours/neighbours.h"
 #include "planner/sites.h"
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 #include "test_sites.h"
 #include "test_tours.h"
 

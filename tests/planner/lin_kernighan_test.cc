@@ -1,11 +1,12 @@
-#include "planner/lin_kernighan.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
 
 #include <cstdlib>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 #include "test_sites.h"
 
 namespace romie::planner {

@@ -1,4 +1,4 @@
-#include "planner/partition_crossover.h"
+#include "planner/src/lin_kernighan/partition_crossover.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <set>
 #include <utility>
 
-#include "planner/lin_kernighan.h"
-#include "planner/solver.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/solve_context.h"
 #include "test_sites.h"
 #include "test_tours.h"
 

@@ -1,4 +1,4 @@
-#include "planner/row_leaders.h"
+#include "planner/src/learning/row_leaders.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/row_max.h"
+#include "planner/src/learning/row_max.h"
 
 #include <gtest/gtest.h>
 

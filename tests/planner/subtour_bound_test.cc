@@ -1,10 +1,11 @@
-#include "planner/subtour_bound.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/bounds/subtour_bound.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "test_sites.h"

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "planner/array_tour.h"
-#include "planner/lin_kernighan.h"
+#include "planner/src/tours/array_tour.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
 #include "planner/problem.h"
 
 namespace romie::planner::testing {

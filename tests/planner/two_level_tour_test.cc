@@ -1,11 +1,11 @@
-#include "planner/two_level_tour.h"
+#include "planner/src/tours/two_level_tour.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
-#include "planner/array_tour.h"
+#include "planner/src/tours/array_tour.h"
 
 namespace romie::planner {
 namespace {

@@ -1,4 +1,4 @@
-#include "planner/whole_row_order.h"
+#include "planner/src/learning/whole_row_order.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "planner/problem.h"
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

@@ -1,4 +1,4 @@
-#include "planner/local_search.h"
+#include "planner/src/metaheuristics/local_search.h"
 
 namespace romie::planner {
 namespace {

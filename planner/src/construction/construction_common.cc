@@ -1,6 +1,6 @@
 #include <stdexcept>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 

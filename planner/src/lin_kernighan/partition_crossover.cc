@@ -1,4 +1,4 @@
-#include "planner/partition_crossover.h"
+#include "planner/src/lin_kernighan/partition_crossover.h"
 
 #include <algorithm>
 #include <numeric>

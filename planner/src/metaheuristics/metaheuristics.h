@@ -4,7 +4,7 @@
 // deterministic budget (the default depends on the size).
 #pragma once
 
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

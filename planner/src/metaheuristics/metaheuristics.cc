@@ -1,4 +1,5 @@
-#include "planner/metaheuristics.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/metaheuristics/metaheuristics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,8 @@
 #include <deque>
 #include <unordered_map>
 
-#include "planner/construction.h"
-#include "planner/local_search.h"
+#include "planner/src/construction/construction.h"
+#include "planner/src/metaheuristics/local_search.h"
 
 namespace romie::planner {
 namespace {

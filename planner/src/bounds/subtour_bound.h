@@ -19,7 +19,7 @@
 #include <limits>
 #include <vector>
 
-#include "planner/held_karp_bound.h"
+#include "planner/src/bounds/held_karp_bound.h"
 #include "planner/problem.h"
 
 namespace romie::planner {

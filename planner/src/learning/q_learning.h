@@ -13,7 +13,7 @@
 #pragma once
 
 #include "planner/learning_params.h"
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

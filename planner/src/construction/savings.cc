@@ -7,7 +7,8 @@
 #include <limits>
 #include <numeric>
 
-#include "planner/construction.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "planner/array_tour.h"
+#include "planner/src/tours/array_tour.h"
 #include "planner/problem.h"
 
 namespace romie::planner {

@@ -2,7 +2,7 @@
 #include <limits>
 #include <tuple>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 #include "common/input_error.h"
 
 namespace romie::planner {

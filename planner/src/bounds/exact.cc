@@ -1,4 +1,5 @@
-#include "planner/exact.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/bounds/exact.h"
 
 #include <cmath>
 #include <limits>

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "planner/array_tour.h"
-#include "planner/two_level_tour.h"
+#include "planner/src/tours/array_tour.h"
+#include "planner/src/tours/two_level_tour.h"
 #include "planner/problem.h"
 
 namespace romie::planner {

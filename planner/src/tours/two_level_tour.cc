@@ -1,4 +1,4 @@
-#include "planner/two_level_tour.h"
+#include "planner/src/tours/two_level_tour.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "planner/construction.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 namespace {

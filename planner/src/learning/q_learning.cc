@@ -1,4 +1,5 @@
-#include "planner/q_learning.h"
+#include "planner/src/solve_context.h"
+#include "planner/src/learning/q_learning.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -8,12 +9,12 @@
 
 #include <sys/mman.h>
 
-#include "planner/exploration.h"
-#include "planner/greedy_prefix.h"
+#include "planner/src/learning/exploration.h"
+#include "planner/src/learning/greedy_prefix.h"
 #include "common/input_error.h"
-#include "planner/row_leaders.h"
-#include "planner/row_max.h"
-#include "planner/whole_row_order.h"
+#include "planner/src/learning/row_leaders.h"
+#include "planner/src/learning/row_max.h"
+#include "planner/src/learning/whole_row_order.h"
 
 namespace romie::planner {
 namespace {

@@ -1,4 +1,4 @@
-#include "planner/subtour_bound.h"
+#include "planner/src/bounds/subtour_bound.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <lemon/glpk.h>
 #include <lemon/nagamochi_ibaraki.h>
 
-#include "planner/deadline.h"
+#include "planner/src/deadline.h"
 
 namespace romie::planner {
 namespace {

@@ -11,8 +11,8 @@
 #include <lemon/list_graph.h>
 #include <lemon/matching.h>
 
-#include "planner/construction.h"
-#include "planner/neighbours.h"
+#include "planner/src/construction/construction.h"
+#include "planner/src/tours/neighbours.h"
 
 namespace romie::planner {
 namespace {

@@ -1,11 +1,11 @@
-#include "planner/edge_assembly.h"
+#include "planner/src/lin_kernighan/edge_assembly.h"
 
 #include <algorithm>
 #include <array>
 #include <limits>
 #include <random>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 

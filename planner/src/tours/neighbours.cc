@@ -1,4 +1,4 @@
-#include "planner/neighbours.h"
+#include "planner/src/tours/neighbours.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // EXACT: Held-Karp dynamic programming (Bellman 1962; Held & Karp 1962) over subsets.
 #pragma once
 
-#include "planner/solver.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

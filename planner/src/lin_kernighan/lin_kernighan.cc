@@ -1,4 +1,4 @@
-#include "planner/lin_kernighan.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,9 +8,10 @@
 #include <memory>
 #include <thread>
 
-#include "planner/edge_assembly.h"
-#include "planner/kicks.h"
-#include "planner/partition_crossover.h"
+#include "planner/src/lin_kernighan/edge_assembly.h"
+#include "planner/src/lin_kernighan/kicks.h"
+#include "planner/src/deadline.h"
+#include "planner/src/lin_kernighan/partition_crossover.h"
 
 namespace romie::planner {
 namespace {

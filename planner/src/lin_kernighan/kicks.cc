@@ -1,4 +1,4 @@
-#include "planner/kicks.h"
+#include "planner/src/lin_kernighan/kicks.h"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/construction.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 

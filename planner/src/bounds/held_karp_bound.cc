@@ -1,4 +1,4 @@
-#include "planner/held_karp_bound.h"
+#include "planner/src/bounds/held_karp_bound.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <lemon/bin_heap.h>
 #include <lemon/maps.h>
 
-#include "planner/deadline.h"
-#include "planner/neighbours.h"
+#include "planner/src/deadline.h"
+#include "planner/src/tours/neighbours.h"
 
 namespace romie::planner {
 namespace {
