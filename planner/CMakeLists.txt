@@ -11,6 +11,7 @@ add_library(romie_planner
   src/construction/sweep.cc
   src/learning/learning_params.cc
   src/learning/q_learning.cc
+  src/lin_kernighan/default_solver.cc
   src/lin_kernighan/edge_assembly.cc
   src/lin_kernighan/kicks.cc
   src/lin_kernighan/lin_kernighan.cc

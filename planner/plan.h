@@ -24,6 +24,14 @@ struct PlanRequest {
   bool lp_bound = true;     // let the bound be the linear programme's where it is stronger (subtour_bound.h)
 };
 
+// how a solve ended (OMPL's PlannerStatus, for a tour)
+enum class SolveStatus {
+  Optimal,    // proven optimal: by the solver (exact, a 1-tree that is a tour) or by meeting the bound
+  Completed,  // the solver's own budget (kicks, moves, rounds, episodes) or construction ran to its end
+  TimeLimit,  // its wall-clock cap ended it first: the answer depends on the machine
+};
+const char* to_string(SolveStatus s);  // "optimal", "completed", "time_limit"
+
 struct PlanResult {
   std::string solver;
   Objective objective = Objective::Closed;
@@ -42,7 +50,8 @@ struct PlanResult {
   double bound_time_s = 0;  // extra wall time the bound took
   double time_limit_s = 0;  // the wall-clock cap the solver ran under (infinity: none)
   int threads = 1;          // the threads it could use
-  bool hit_time_limit = false;  // it stopped at that cap, so the answer depends on the machine
+  SolveStatus status = SolveStatus::Completed;
+  bool hit_time_limit() const { return status == SolveStatus::TimeLimit; }
   std::vector<std::pair<int, int>> duplicates;
   // a Q-learner's setting, its episodes those it was to train (effort, the setting's or the default)
   std::optional<QLearningParams> learning;

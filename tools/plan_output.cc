@@ -57,7 +57,8 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   j["bound_time_s"] = round_to(r.bound_time_s, 1e-6);
   if (std::isfinite(r.time_limit_s)) j["time_limit_s"] = r.time_limit_s;
   else j["time_limit_s"] = nullptr;
-  j["hit_time_limit"] = r.hit_time_limit;
+  j["hit_time_limit"] = r.hit_time_limit();
+  j["status"] = to_string(r.status);
   j["threads"] = r.threads;
   j["seed"] = seed;
   j["iterations"] = r.iterations;

@@ -9,6 +9,15 @@
 
 namespace romie::planner {
 
+const char* to_string(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Optimal: return "optimal";
+    case SolveStatus::Completed: return "completed";
+    case SolveStatus::TimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
 PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
   if (!solver) throw InputError("--solver", 0, "unknown solver '" + request.solver + "' (see romie solvers)");
@@ -26,7 +35,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   out.time_s = clock.elapsed();
   out.time_limit_s = options.time_limit_s;
   out.threads = options.threads;
-  out.hit_time_limit = std::isfinite(options.time_limit_s) && out.time_s >= options.time_limit_s;
+  out.status = r.stopped_by_time_limit ? SolveStatus::TimeLimit : SolveStatus::Completed;
   if (!is_valid_tour(problem, r.tour)) throw std::logic_error(solver->name + " returned an invalid tour");
 
   out.solver = solver->name;
@@ -58,6 +67,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
     if (out.length <= bound.value * (1 + 1e-9)) out.proven_optimal = true;
     out.bound_time_s = bound_clock.elapsed();
   }
+  if (out.proven_optimal) out.status = SolveStatus::Optimal;
   return out;
 }
 

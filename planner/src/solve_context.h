@@ -19,6 +19,7 @@ struct SolveResult {
   std::vector<int> tour;  // a closed tour over Problem::size() nodes
   bool proven_optimal = false;
   long iterations = 0;    // what the solver counts as one step (kicks, moves, episodes)
+  bool stopped_by_time_limit = false;  // its wall-clock cap ended it before its budget: the answer depends on the machine
 };
 
 // A field whose sites mostly have their 4 nearest on one line through them (collinear_share,

@@ -133,6 +133,28 @@ TEST(DefaultSolver, FindsTheOptimumOfSmallSets) {
   }
 }
 
+// the status says what ended a solve: the solver's own budget, or its time limit (not a guess from
+// the elapsed time: a run that ends on its budget just after the limit still completed)
+TEST(SolveStatus, SaysWhetherTheTimeLimitOrTheBudgetEndedTheSolve) {
+  const SiteSet sites = testing::random_planar(60, 3);
+  for (const char* name : {"GUIDED_LOCAL_SEARCH", "SIMULATED_ANNEALING", "TABU_SEARCH", "Q_LEARNING"}) {
+    PlanRequest cut = request(name, Objective::Closed);
+    cut.lower_bound = false;
+    cut.options.time_limit_s = 1e-9;
+    EXPECT_EQ(plan(sites, cut).status, SolveStatus::TimeLimit) << name;
+    PlanRequest whole = cut;
+    whole.options.time_limit_s = 600;
+    whole.options.effort = 40;
+    EXPECT_EQ(plan(sites, whole).status, SolveStatus::Completed) << name;
+  }
+  PlanRequest construction = request("SAVINGS", Objective::Closed);
+  construction.lower_bound = false;
+  construction.options.time_limit_s = 1e-9;  // constructions take no time limit
+  EXPECT_EQ(plan(sites, construction).status, SolveStatus::Completed);
+  EXPECT_EQ(plan(testing::random_planar(9, 3), request("", Objective::Closed)).status, SolveStatus::Optimal);  // exact below 13 sites
+  EXPECT_STREQ(to_string(SolveStatus::TimeLimit), "time_limit");
+}
+
 // a time limit caps the default solver's whole run, its ascent included: with none left it
 // still answers, from its start tour's local optimum, and says so
 TEST(DefaultSolver, KeepsToItsTimeLimitAscentIncluded) {
@@ -142,16 +164,19 @@ TEST(DefaultSolver, KeepsToItsTimeLimitAscentIncluded) {
   const PlanResult r = plan(sites, limited);
   expect_valid(r, 300, 0, -1);
   EXPECT_EQ(r.iterations, 0) << "no kick fits in no time";
-  EXPECT_TRUE(r.hit_time_limit);
+  EXPECT_TRUE(r.hit_time_limit());
+  EXPECT_EQ(r.status, SolveStatus::TimeLimit);
   EXPECT_LE(*r.lower_bound, r.length);
   const PlanResult unlimited = plan(sites, request("", Objective::Closed));
   EXPECT_GT(unlimited.iterations, 0);
-  EXPECT_FALSE(unlimited.hit_time_limit);
+  EXPECT_FALSE(unlimited.hit_time_limit());
+  EXPECT_NE(unlimited.status, SolveStatus::TimeLimit);
   // the ascent, which the solver runs first, stopped too
   const Problem p(sites, limited.spec);
   SolveContext context(p);
   const SolveResult s = default_solver().solve(p, limited.options, context);
   EXPECT_TRUE(is_valid_tour(p, s.tour));
+  EXPECT_TRUE(s.stopped_by_time_limit);
   EXPECT_TRUE(context.ascent().hit_time_limit);
   EXPECT_EQ(context.ascent().iterations, 0);
 }
@@ -427,7 +452,8 @@ TEST(QLearning, TrainsEachTableEntryAsOftenAsTheDefaultSays) {
   PlanRequest single = request("Q_LEARNING", Objective::Open), twin = request("DOUBLE_Q_LEARNING", Objective::Open);
   single.lower_bound = twin.lower_bound = false;
   const PlanResult q = plan(sites, single), dq = plan(sites, twin);
-  ASSERT_FALSE(q.hit_time_limit || dq.hit_time_limit);
+  ASSERT_FALSE(q.hit_time_limit() || dq.hit_time_limit());
+  EXPECT_EQ(q.status, SolveStatus::Completed);
   EXPECT_EQ(q.iterations, default_episodes(100, 1));
   EXPECT_EQ(dq.iterations, default_episodes(100, 2));
 }

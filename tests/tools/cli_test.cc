@@ -82,6 +82,7 @@ TEST(CliPlan, IterativeSolversGetADefaultCapAndSayWhenTheyHitIt) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto ts = nlohmann::json::parse(r.out);
   EXPECT_EQ(ts["hit_time_limit"], true);
+  EXPECT_EQ(ts["status"], "time_limit");
   EXPECT_LT(ts["iterations"].get<long>(), 1000000);
 }
 

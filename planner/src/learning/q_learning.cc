@@ -411,8 +411,9 @@ SolveResult train(const Problem& problem, const SolveOptions& options, const QLe
   std::vector<int> route, best;
   double best_length = std::numeric_limits<double>::infinity();
   long e = 0;
+  bool timed_out = false;
   for (; e < episodes; ++e) {
-    if ((e & 15) == 0 && deadline.passed()) break;
+    if ((e & 15) == 0 && (timed_out = deadline.passed())) break;
     if (e == list_from) learner.list_leaders();
     const std::vector<int>* driven;
     const double length = learner.run_episode(rng, coin, table_coin, params, twin, route, &driven);
@@ -420,7 +421,7 @@ SolveResult train(const Problem& problem, const SolveOptions& options, const QLe
   }
   route = learner.greedy_route();
   if (best.empty() || problem.route_cost(route) <= problem.route_cost(best)) best = route;
-  return {problem.tour_from_order(best), false, e};
+  return {problem.tour_from_order(best), false, e, timed_out};
 }
 
 SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {

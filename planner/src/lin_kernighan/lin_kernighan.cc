@@ -318,10 +318,10 @@ struct KickInputs {
 };
 
 // kicks from `tour` until `budget` kicks, the deadline, or a tour cost of `stop_at` or less;
-// returns the kicks made
+// returns the kicks made, and sets *timed_out (if given) when the deadline ended them
 template <class Tour>
 long kick_until(const Problem& problem, const KickInputs& in, LinKernighan& lk, Tour& tour, std::uint64_t seed,
-                long budget, const Deadline& deadline, double stop_at) {
+                long budget, const Deadline& deadline, double stop_at, bool* timed_out = nullptr) {
   double cost = problem.tour_cost(tour.nodes());  // kept up to date kick by kick
   const int n = problem.size();
   std::mt19937_64 rng(seed);
@@ -330,7 +330,10 @@ long kick_until(const Problem& problem, const KickInputs& in, LinKernighan& lk, 
   const long long_period = std::max<long>(8, 8L * n / 1000 * n / 1000);
   long k = 0;
   for (; k < budget && cost > stop_at; ++k) {
-    if ((k & 63) == 0 && deadline.passed()) break;
+    if ((k & 63) == 0 && deadline.passed()) {
+      if (timed_out) *timed_out = true;
+      break;
+    }
     // a double bridge at cuts near one another, or every long_period-th kick a rearrangement at
     // long edges (kicks.h)
     int p[4], ends[8];
@@ -403,7 +406,8 @@ std::vector<int> with_better_parts(const Problem& problem, const std::vector<std
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
-                                        long* kicks_done) {
+                                        long* kicks_done, bool* timed_out) {
+  if (timed_out) *timed_out = false;
   const int n = problem.size();
   // the first descent keeps only the alternate step's closing moves: the trials then start from
   // a local optimum with more left to find (seeds 1-10, runs above 0.1 % from a chained descent
@@ -424,7 +428,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     TwoLevelTour tour(initial);
     descend(tour);
     const long k = kick_until(problem, kick_inputs, lk, tour, options.seed, budget, Deadline(options.time_limit_s),
-                              stop_at);
+                              stop_at, timed_out);
     if (kicks_done) *kicks_done = k;
     return tour.nodes();
   }
@@ -512,7 +516,7 @@ std::vector<int> iterated_lin_kernighan(const Problem& problem,
     }
     ArrayTour winner(best);
     k += kick_until(problem, kick_inputs, lk, winner, options.seed + 0x9E3779B97F4A7C15ULL * kRaceTrials,
-                    std::max<long>(0, budget - k), whole, stop_at);
+                    std::max<long>(0, budget - k), whole, stop_at, timed_out);
     // and once more at the end, for the parts the winner's own kicks never improved
     best = with_better_parts(problem, candidates, lk, winner.nodes(), trials, options.seed + 1);
   }

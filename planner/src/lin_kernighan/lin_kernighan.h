@@ -81,11 +81,12 @@ struct IteratedLkOptions {
 // their AB-cycles one by one: edge_assembly.h), and the shortest child goes on with the rest,
 // taking the trials' better parts once more at the end. The trials and the crossovers may run on
 // several threads, each with its own LK; the tour does not depend on how many. Above 3000 sites
-// one trial kicks, on a two-level list (two_level_tour.h)
+// one trial kicks, on a two-level list (two_level_tour.h). *timed_out (if given): the time
+// limit, not the budget or the bound, ended the kicks
 std::vector<int> iterated_lin_kernighan(const Problem& problem,
                                         const std::vector<std::vector<int>>& candidates,
                                         const std::vector<int>& initial, const IteratedLkOptions& options,
-                                        long* kicks_done);
+                                        long* kicks_done, bool* timed_out = nullptr);
 
 // the tour cost at or below which a tour meets a proven lower bound `bound` (relative rounding
 // allowed), so is optimal; -infinity when there is no bound

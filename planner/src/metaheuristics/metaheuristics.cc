@@ -67,8 +67,9 @@ SolveResult guided_local_search(const Problem& problem, const SolveOptions& opti
   const long rounds = budget(options, problem, 50);
   Deadline deadline(options.time_limit_s);
   long r = 0;
+  bool timed_out = false;
   for (; r < rounds; ++r) {
-    if ((r & 15) == 0 && deadline.passed()) break;
+    if ((r & 15) == 0 && (timed_out = deadline.passed())) break;
     // penalise the tour arcs of greatest utility c / (1 + p)
     double top = -1;
     for (int k = 0; k < tour.size(); ++k) {
@@ -93,7 +94,7 @@ SolveResult guided_local_search(const Problem& problem, const SolveOptions& opti
     const double c = problem.tour_cost(tour.nodes());
     if (c < best_cost - 1e-9) best_cost = c, best = tour.nodes();
   }
-  return {polished(problem, cand, best), false, r};
+  return {polished(problem, cand, best), false, r, timed_out};
 }
 
 SolveResult simulated_annealing(const Problem& problem, const SolveOptions& options, SolveContext& context) {
@@ -135,8 +136,9 @@ SolveResult simulated_annealing(const Problem& problem, const SolveOptions& opti
   Deadline deadline(options.time_limit_s);
   double temperature = t0;
   long m = 0;
+  bool timed_out = false;
   for (; m < moves; ++m, temperature *= cooling) {
-    if ((m & 1023) == 0 && deadline.passed()) break;
+    if ((m & 1023) == 0 && (timed_out = deadline.passed())) break;
     const Move mv = random_move();
     const double d = move_delta(problem, tour, mv, cost);
     if (!std::isfinite(d)) continue;
@@ -146,7 +148,7 @@ SolveResult simulated_annealing(const Problem& problem, const SolveOptions& opti
       if (current < best_cost - 1e-9) best_cost = current, best = tour.nodes();
     }
   }
-  return {polished(problem, cand, best), false, m};
+  return {polished(problem, cand, best), false, m, timed_out};
 }
 
 namespace {
@@ -165,8 +167,9 @@ SolveResult tabu_walk(const Problem& problem, const SolveOptions& options, Solve
   const long iterations = budget(options, problem, per_node);
   Deadline deadline(options.time_limit_s);
   long it = 0;
+  bool timed_out = false;
   for (; it < iterations; ++it) {
-    if ((it & 7) == 0 && deadline.passed()) break;
+    if ((it & 7) == 0 && (timed_out = deadline.passed())) break;
     Move chosen{};
     double chosen_delta = std::numeric_limits<double>::infinity();
     for (int v = 0; v < problem.size(); ++v)
@@ -183,7 +186,7 @@ SolveResult tabu_walk(const Problem& problem, const SolveOptions& options, Solve
     taken(e, current, it);
     if (current < best_cost - 1e-9) best_cost = current, best = tour.nodes();
   }
-  return {best, false, it};
+  return {best, false, it, timed_out};
 }
 
 }  // namespace
