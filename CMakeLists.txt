@@ -5,6 +5,7 @@ project(romie LANGUAGES CXX VERSION 0.1.0)
 option(ROMIE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROMIE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(ROMIE_WERROR "Treat warnings as errors" OFF)
+option(ROMIE_NO_SIMD "Build the portable loops only, without the x86 AVX-512 intrinsics" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +22,10 @@ endif()
 if(ROMIE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(ROMIE_NO_SIMD)
+  add_compile_definitions(ROMIE_NO_SIMD)
 endif()
 
 include(cmake/Dependencies.cmake)

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/input_error.h"
+#include "planner/request_error.h"
 #include "tools/cli_options.h"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
   try {
     for (const Command& c : commands)
       if (*c.app) return c.run();
+    return kBadInput;
+  } catch (const romie::planner::RequestError& e) {  // the planner names the field; here it is an option
+    std::cerr << "romie: " << romie::planner::to_option(e.field()) << ": " << e.message() << "\n";
     return kBadInput;
   } catch (const romie::InputError& e) {
     std::cerr << "romie: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "planner/request_error.h"
 #include "planner/src/learning/q_learning.h"
 
 namespace romie::planner {
@@ -20,7 +21,7 @@ const char* to_string(SolveStatus s) {
 
 PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
   const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
-  if (!solver) throw InputError("--solver", 0, "unknown solver '" + request.solver + "' (see romie solvers)");
+  if (!solver) throw RequestError("solver", "unknown solver '" + request.solver + "' (see romie solvers)");
   const bool learner = solver->family == SolverFamily::ReinforcementLearning;
   if (learner) check_learning_params(request.options.learning);
   const Problem problem(sites, request.spec);

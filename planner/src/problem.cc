@@ -6,6 +6,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include "common/input_error.h"
+#include "planner/request_error.h"
 
 namespace romie::planner {
 
@@ -31,14 +32,14 @@ Objective parse_objective(const std::string& s) {
   if (s == "closed") return Objective::Closed;
   if (s == "open") return Objective::Open;
   if (s == "path") return Objective::Path;
-  throw InputError("--objective", 0, "unknown objective '" + s + "' (closed, open or path)");
+  throw RequestError("objective", "unknown objective '" + s + "' (closed, open or path)");
 }
 
 Metric parse_metric(const std::string& s) {
   if (s == "geodesic") return Metric::Geodesic;
   if (s == "deg1e5") return Metric::Deg1e5;
   if (s == "planar") return Metric::Planar;
-  throw InputError("--metric", 0, "unknown metric '" + s + "' (geodesic or deg1e5; planar for x,y input)");
+  throw RequestError("metric", "unknown metric '" + s + "' (geodesic or deg1e5; planar for x,y input)");
 }
 
 Problem::Problem(const SiteSet& sites, const ProblemSpec& spec) : site_set_(&sites), spec_(spec) {
@@ -46,21 +47,21 @@ Problem::Problem(const SiteSet& sites, const ProblemSpec& spec) : site_set_(&sit
   if (sites_ < 2) throw InputError(sites.source, 0, "needs at least 2 sites");
   if (!sites.geographic()) {
     if (spec_.metric == Metric::Deg1e5)
-      throw InputError("--metric", 0, "deg1e5 needs lat,lon sites; " + sites.source + " has x,y");
+      throw RequestError("metric", "deg1e5 needs lat,lon sites; " + sites.source + " has x,y");
     spec_.metric = Metric::Planar;
   } else if (spec_.metric == Metric::Planar) {
-    throw InputError("--metric", 0, "planar needs x,y sites; " + sites.source + " has lat,lon");
+    throw RequestError("metric", "planar needs x,y sites; " + sites.source + " has lat,lon");
   }
   if (spec_.start < 0 || spec_.start >= sites_)
-    throw InputError("--start", 0, "site " + std::to_string(spec_.start) + " is out of range 0.." +
+    throw RequestError("start", "site " + std::to_string(spec_.start) + " is out of range 0.." +
                                        std::to_string(sites_ - 1));
   if (spec_.objective == Objective::Path) {
     if (spec_.end < 0 || spec_.end >= sites_)
-      throw InputError("--end", 0, "objective path needs --end in 0.." + std::to_string(sites_ - 1) +
+      throw RequestError("end", "objective path needs an end site in 0.." + std::to_string(sites_ - 1) +
                                        (spec_.end < 0 ? "" : ", got " + std::to_string(spec_.end)));
-    if (spec_.end == spec_.start) throw InputError("--end", 0, "end equals start; use --objective closed");
+    if (spec_.end == spec_.start) throw RequestError("end", "end equals start; use the closed objective");
   } else if (spec_.end >= 0) {
-    throw InputError("--end", 0, "--end needs --objective path");
+    throw RequestError("end", "an end site needs the objective path");
   }
 
   pts_.resize(sites_);

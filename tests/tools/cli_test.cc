@@ -141,7 +141,7 @@ TEST(CliPlan, BadInputExitsWithTwoAndSaysWhere) {
       {"plan " + write_temp("one.csv", "lat,lon\n6.8,-8.1\n"), "needs at least 2 sites"},
       {"plan " + kIty20 + " --solver NOPE", "--solver: unknown solver 'NOPE'"},
       {"plan " + kIty20 + " --start 20", "--start: site 20 is out of range 0..19"},
-      {"plan " + kIty20 + " --objective path --end 99", "--end: objective path needs --end in 0..19"},
+      {"plan " + kIty20 + " --objective path --end 99", "--end: objective path needs an end site in 0..19"},
       {"plan " + kIty20 + " --objective loop", "--objective: unknown objective 'loop'"},
       {"plan " + kIty20 + " --out plan.txt", "--out: unknown output type"},
       {"plan " + kIty20 + " --time-limit 0", "--time-limit: must be a positive"},
@@ -343,6 +343,15 @@ TEST(CliRun, SeedOptionAndBadScenario) {
   const Result b = romie("run " + bad + " --no-render --out " + ::testing::TempDir() + "/cli_run_bad");
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("nowhere.yaml"), std::string::npos) << b.err;
+}
+
+// a planner refusal is the scenario's: named by its file and key, not by romie plan's options
+TEST(CliRun, APlannerRefusalNamesTheScenarioKey) {
+  const std::string scenario = write_temp("exact100.yaml", "name: exact100\nworld: " + kSource + "/worlds/ity-open.yaml\nrobot: " + kSource +
+                                                               "/robot/romie.yaml\nsites: " + kSource + "/data/ity/ity_100.csv\nplanner: {solver: EXACT}\n");
+  const Result r = romie("run " + scenario + " --no-render --out " + ::testing::TempDir() + "/cli_run_exact100");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(scenario + ": planner.solver: EXACT (Held-Karp) holds at most 21 sites"), std::string::npos) << r.err;
 }
 
 TEST(CliRun, AnUncompletedMissionExitsOne) {

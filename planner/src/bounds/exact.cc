@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/input_error.h"
+#include "planner/request_error.h"
 
 namespace romie::planner {
 
@@ -13,7 +14,7 @@ int exact_max_sites(Objective objective) { return objective == Objective::Path ?
 SolveResult held_karp_exact(const Problem& problem) {
   const int n = problem.sites();
   if (n > exact_max_sites(problem.objective()))
-    throw InputError("--solver", 0, "EXACT (Held-Karp) holds at most " +
+    throw RequestError("solver", "EXACT (Held-Karp) holds at most " +
                                         std::to_string(exact_max_sites(problem.objective())) + " sites in memory; this set has " +
                                         std::to_string(n) + " (use the default solver and its lower bound)");
   const int s = problem.start();

@@ -4,6 +4,7 @@
 
 #include "planner/src/construction/construction.h"
 #include "common/input_error.h"
+#include "planner/request_error.h"
 
 namespace romie::planner {
 namespace {
@@ -90,7 +91,7 @@ std::vector<int> parallel_cheapest_insertion(const Problem& problem) {
 std::vector<int> best_insertion(const Problem& problem) {
   constexpr int kMaxSites = 2000;
   if (problem.sites() > kMaxSites)
-    throw InputError("--solver", 0, "BEST_INSERTION evaluates every insertion every round (O(n^3)) and "
+    throw RequestError("solver", "BEST_INSERTION evaluates every insertion every round (O(n^3)) and "
                                     "accepts at most " + std::to_string(kMaxSites) +
                                     " sites; PARALLEL_CHEAPEST_INSERTION makes the same choices faster");
   Route r(problem);

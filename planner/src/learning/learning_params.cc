@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "planner/request_error.h"
 
 namespace romie::planner {
 namespace {
@@ -38,7 +39,7 @@ std::optional<QLearningParams> find_learning_setting(const std::string& name) {
 
 QLearningParams learning_setting(const std::string& name) {
   if (const auto p = find_learning_setting(name)) return *p;
-  throw InputError("--rl-params", 0, "must be study-text or study-code, not '" + name + "'");
+  throw RequestError("rl_params", "must be study-text or study-code, not '" + name + "'");
 }
 
 std::string describe(const QLearningParams& p) {
@@ -51,16 +52,16 @@ std::string describe(const QLearningParams& p) {
 }
 
 void check_learning_params(const QLearningParams& p) {
-  auto out_of = [](const char* option, double v, const char* range) {
+  auto out_of = [](const char* field, double v, const char* range) {
     std::ostringstream o;
     o << "must be in " << range << ", got " << v;
-    throw InputError(option, 0, o.str());
+    throw RequestError(field, o.str());
   };
-  if (!within(p.alpha, 0, 1, true)) out_of("--alpha", p.alpha, "(0, 1]");
-  if (!within(p.gamma, 0, 1, false)) out_of("--gamma", p.gamma, "[0, 1]");
-  if (!within(p.epsilon, 0, 1, false)) out_of("--epsilon", p.epsilon, "[0, 1]");
-  if (!within(p.epsilon_decay, 0, 1, true)) out_of("--epsilon-decay", p.epsilon_decay, "(0, 1]");
-  if (!within(p.epsilon_min, 0, 1, false)) out_of("--epsilon-min", p.epsilon_min, "[0, 1]");
+  if (!within(p.alpha, 0, 1, true)) out_of("alpha", p.alpha, "(0, 1]");
+  if (!within(p.gamma, 0, 1, false)) out_of("gamma", p.gamma, "[0, 1]");
+  if (!within(p.epsilon, 0, 1, false)) out_of("epsilon", p.epsilon, "[0, 1]");
+  if (!within(p.epsilon_decay, 0, 1, true)) out_of("epsilon_decay", p.epsilon_decay, "(0, 1]");
+  if (!within(p.epsilon_min, 0, 1, false)) out_of("epsilon_min", p.epsilon_min, "[0, 1]");
 }
 
 }  // namespace romie::planner

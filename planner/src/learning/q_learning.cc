@@ -12,6 +12,7 @@
 #include "planner/src/learning/exploration.h"
 #include "planner/src/learning/greedy_prefix.h"
 #include "common/input_error.h"
+#include "planner/request_error.h"
 #include "planner/src/learning/row_leaders.h"
 #include "planner/src/learning/row_max.h"
 #include "planner/src/learning/whole_row_order.h"
@@ -426,7 +427,7 @@ SolveResult train(const Problem& problem, const SolveOptions& options, const QLe
 
 SolveResult learn(const Problem& problem, const SolveOptions& options, const QLearningParams& params, bool twin) {
   if (problem.sites() > q_learning_max_sites())
-    throw InputError("--solver", 0, "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
+    throw RequestError("solver", "Q-learning keeps an n x n table; at most " + std::to_string(q_learning_max_sites()) +
                                         " sites (this set has " + std::to_string(problem.sites()) + ")");
   if (params.whole_orders && problem.sites() <= WholeRowOrder::kMaxColumns) return train<true>(problem, options, params, twin);
   return train<false>(problem, options, params, twin);

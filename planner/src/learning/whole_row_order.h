@@ -6,10 +6,16 @@
 // column instead and moves a changed entry one place at a time; on 50 sites that walk and those
 // moves took 40 % of the learner's instructions. A changed key's new place is counted with
 // vector compares and the order moved by one byte permutation. Without AVX-512 (checked when
-// the program runs) loops give the same answers.
+// the program runs), or on a processor or compiler without the x86 intrinsics (checked when it
+// is built, or with -DROMIE_NO_SIMD: ROMIE_WHOLE_ROW_SIMD), loops give the same answers.
 #pragma once
 
+#if defined(__x86_64__) && defined(__has_include) && !defined(ROMIE_NO_SIMD)
+#if __has_include(<immintrin.h>)
 #include <immintrin.h>
+#define ROMIE_WHOLE_ROW_SIMD 1
+#endif
+#endif
 
 #include <algorithm>
 #include <array>
@@ -28,8 +34,7 @@ class WholeRowOrder {
   // every key equal: each row in column order
   explicit WholeRowOrder(int n)
       : n_(n), rows_(n),
-        vector_(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                __builtin_cpu_supports("avx512vbmi") && __builtin_cpu_supports("avx512bitalg")) {
+        vector_(simd_supported()) {
     for (int h = 0; h < 2; ++h) {
       const int k = std::min(std::max(n - 64 * h, 0), 64);
       places_[h] = k == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << k) - 1;
@@ -47,17 +52,30 @@ class WholeRowOrder {
 
   // the first place in row s's order whose column is not in `closed`; -1 if every one is
   int first_open(int s, const Set& closed) const {
-    return vector_ ? first_open_bitalg(rows_[s].col, closed) : first_open_loop(rows_[s].col, closed);
+#ifdef ROMIE_WHOLE_ROW_SIMD
+    if (vector_) return first_open_bitalg(rows_[s].col, closed);
+#endif
+    return first_open_loop(rows_[s].col, closed);
   }
 
   // column a of row s takes key k. Called before the key is written: row holds the row's n
   // keys in column order as they were when row s's order was last changed (a read of the row
   // right after that write would wait for the store to reach the cache)
   void changed(int s, int a, const float* row, float k) {
-    if (vector_)
-      changed_vbmi(rows_[s].col, a, row, k);
-    else
-      changed_loop(rows_[s].col, a, row, k);
+#ifdef ROMIE_WHOLE_ROW_SIMD
+    if (vector_) return changed_vbmi(rows_[s].col, a, row, k);
+#endif
+    changed_loop(rows_[s].col, a, row, k);
+  }
+
+  // whether this build and this processor have the AVX-512 forms
+  static bool simd_supported() {
+#ifdef ROMIE_WHOLE_ROW_SIMD
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vbmi") &&
+           __builtin_cpu_supports("avx512bitalg");
+#else
+    return false;
+#endif
   }
 
  private:
@@ -70,6 +88,7 @@ class WholeRowOrder {
       if (!(closed[col[r] >> 6] >> (col[r] & 63) & 1)) return r;
     return -1;
   }
+#ifdef ROMIE_WHOLE_ROW_SIMD
   // bit r of a shuffle is bit col[r] % 64 of the word broadcast to every lane (each byte of the
   // order picks a bit of its lane's 64-bit word); columns of 64 and up take the second word's
   __attribute__((target("avx512f,avx512bw,avx512bitalg,bmi"))) std::uint64_t shut(const std::uint8_t* col, int h,
@@ -88,6 +107,8 @@ class WholeRowOrder {
     const std::uint64_t open = ~shut(col, 1, closed) & places_[1];
     return open ? 64 + int(_tzcnt_u64(open)) : -1;
   }
+
+#endif
 
   // a's place once its key is k: the other columns of higher key, and of equal key and lower index
   int new_place_loop(int a, const float* row, float k) const {
@@ -109,6 +130,7 @@ class WholeRowOrder {
     const auto below = [](int k) { return k == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << k) - 1; };
     return below(hi) & ~below(lo);
   }
+#ifdef ROMIE_WHOLE_ROW_SIMD
   // the same from a compare per 16 keys and a byte permutation per 64 places of the order
   __attribute__((target("avx512f,avx512bw,avx512vbmi,bmi,bmi2,popcnt"))) void changed_vbmi(std::uint8_t* col, int a,
                                                                                       const float* row,
@@ -148,6 +170,7 @@ class WholeRowOrder {
     }
     for (int h = 0; h < halves; ++h) _mm512_store_si512(col + 64 * h, next[h]);
   }
+#endif
   static constexpr std::array<std::uint8_t, kMaxColumns> kIota = [] {
     std::array<std::uint8_t, kMaxColumns> places{};
     for (int i = 0; i < kMaxColumns; ++i) places[i] = std::uint8_t(i);

@@ -1,8 +1,22 @@
 #include "sim/mission/route_planning.h"
 
 #include "planner/plan.h"
+#include "planner/request_error.h"
 
 namespace romie::sim {
+
+namespace {
+
+// the planner's answer, its refusals named by the scenario's key (planner.solver: ...)
+planner::PlanResult plan_for(const Scenario& s, const planner::SiteSet& sites, const planner::PlanRequest& request) {
+  try {
+    return planner::plan(sites, request);
+  } catch (const planner::RequestError& e) {
+    throw InputError(s.path, 0, "planner." + e.field() + ": " + e.message());
+  }
+}
+
+}  // namespace
 
 RoutePlan plan_route(const Scenario& s, std::uint64_t seed) {
   planner::PlanRequest req;
@@ -13,7 +27,7 @@ RoutePlan plan_route(const Scenario& s, std::uint64_t seed) {
   req.options.seed = seed;
   req.options.learning = s.mission.learning;
   req.lower_bound = false;
-  const planner::PlanResult r = planner::plan(s.sites, req);
+  const planner::PlanResult r = plan_for(s, s.sites, req);
   RoutePlan p{r.order, r.length, r.solver, std::nullopt};
   if (r.learning) p.learning = planner::describe(*r.learning);
   return p;
@@ -43,7 +57,7 @@ Replan replan_route(const Scenario& s, std::uint64_t seed, int replans, const Ei
   req.options.seed = seed + static_cast<std::uint64_t>(replans);
   req.options.learning = s.mission.learning;
   req.lower_bound = false;
-  const planner::PlanResult r = planner::plan(set, req);
+  const planner::PlanResult r = plan_for(s, set, req);
   Replan out;
   for (int k : r.order)
     if (k > 0 && k <= static_cast<int>(remaining.size())) out.order.push_back(remaining[k - 1]);
