@@ -5,7 +5,7 @@
 // 0.9, gamma 0.95, epsilon 0.7, decay 0.999, floor 0.01, trained 2000 episodes (the notebook's run
 // on ity_20 shows 0/2000 episodes, and Q(0, 1) = -0.9 d(0, 1) after the first). That setting
 // drives the study's reported lengths to the decimetre on ity_20, ity_50 and ity_200
-// (planner/BENCHMARK.md, "Beside the study").
+// (docs/planner/BENCHMARK.md, "Beside the study").
 #pragma once
 
 #include <optional>

@@ -3,7 +3,7 @@
 // 0.995) on 20-100 sites, beside what issue 2's target (20x the study's times) leaves for it.
 //
 // Training/SET/SOLVER/E trains for E episodes, the fewest of a coarse ladder whose mean length
-// over seeds 1-8 lands within 3 % of the study's (planner/bench/NOTES.md, "What 20x the study's
+// over seeds 1-8 lands within 3 % of the study's (docs/planner/bench/NOTES.md, "What 20x the study's
 // times leave for a step"); each iteration takes the next seed. Its counters:
 //   per_step         the solver's time over its E (n - 1) steps, what it costs now
 //   budget_per_step  the study's time / 20 over the same steps, what the target allows

@@ -29,7 +29,7 @@ struct SolveResult {
 // line survey gets 10 candidates, and the ascent's graph its 16 nearest sites instead of 10,
 // which hold the diagonals two stations across at any orientation of the lines. The default
 // solver then gets within 0.1 % on such grids (0.25-0.5 % before), at 1.6-5x the time
-// (planner/bench/NOTES.md, "Line surveys get twice the candidates")
+// (docs/planner/bench/NOTES.md, "Line surveys get twice the candidates")
 constexpr double kLineSurveyShare = 0.3;
 constexpr int kAlphaCandidates = 5, kLineSurveyAlphaCandidates = 10;
 constexpr int kGraphNearest = 10, kLineSurveyGraphNearest = 16;

@@ -315,7 +315,7 @@ TEST(Metaheuristics, TabuWalksOnlyGetBetterWithMoreIterations) {
   }
 }
 
-// Two seeded clustered fields (planner/bench/make_fields.py) on which the default solver, before
+// Two seeded clustered fields (docs/planner/bench/make_fields.py) on which the default solver, before
 // its long-edge kicks, stayed in a poor order of the clusters for two seeds of three (closed
 // 26603 m, open 19586 m). Best known: 60000-kick runs
 TEST(DefaultSolver, OrdersWholeClustersOnClusteredFields) {

@@ -240,7 +240,7 @@ double meets_bound_below(double bound) {
 }
 
 long default_kicks(const Problem& problem) {
-  // Kicks per node, set where a target binds (the measurements are in bench/NOTES.md). Up to 200
+  // Kicks per node, set where a target binds (the measurements are in docs/planner/bench/NOTES.md). Up to 200
   // nodes 4.5, at least 900: ity_200's 0.2 s, which 6 met only in the machine's quiet phases,
   // while no 100-250-node field of the checks had a run above 0.1 % even at 3. Rising to 10.8
   // at 350 and 10.8 up to 500: no time target binds there, and uniform fields of 400-500 sites

@@ -20,7 +20,7 @@ std::vector<std::vector<int>> quadrant_neighbours(const Problem& problem, int k,
 // the share of sites whose 4 nearest sites lie within 10 degrees of one line through the site
 // (`nearest`: at least the 4 nearest of every site, nearest first): 0.5-1 on fields sampled
 // along lines with stations closer together than the lines, at most 0.15 on the scattered,
-// clustered, ring and corridor fields measured (planner/bench/NOTES.md)
+// clustered, ring and corridor fields measured (docs/planner/bench/NOTES.md)
 double collinear_share(const Problem& problem, const std::vector<std::vector<int>>& nearest);
 
 // Prim's algorithm on the complete graph of n nodes rooted at 0, O(n^2) without a heap (the right
