@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "common/input_error.h"
-#include "planner/src/solve_context.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
+#include "planner/src/solve_context.h"
 #include "tools/csv_table.h"
 
 namespace romie::tools {

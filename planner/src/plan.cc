@@ -1,5 +1,5 @@
-#include "planner/src/solve_context.h"
 #include "planner/plan.h"
+#include "planner/src/solve_context.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,12 +2,12 @@
 #include <array>
 #include <cctype>
 
-#include "planner/src/construction/construction.h"
 #include "planner/src/bounds/exact.h"
-#include "planner/src/lin_kernighan/lin_kernighan.h"
-#include "planner/src/metaheuristics/metaheuristics.h"
+#include "planner/src/construction/construction.h"
 #include "planner/src/learning/q_learning.h"
 #include "planner/src/lin_kernighan/default_solver.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/metaheuristics/metaheuristics.h"
 #include "planner/src/solve_context.h"
 
 namespace romie::planner {

@@ -2,8 +2,8 @@
 
 #include "planner/src/construction/construction.h"
 #include "planner/src/lin_kernighan/lin_kernighan.h"
-#include "planner/src/tours/neighbours.h"
 #include "planner/src/solve_context.h"
+#include "planner/src/tours/neighbours.h"
 
 namespace romie::planner {
 

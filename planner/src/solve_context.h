@@ -10,8 +10,8 @@
 #include "planner/problem.h"
 #include "planner/solver.h"
 #include "planner/src/bounds/held_karp_bound.h"
-#include "planner/src/deadline.h"
 #include "planner/src/bounds/subtour_bound.h"
+#include "planner/src/deadline.h"
 
 namespace romie::planner {
 

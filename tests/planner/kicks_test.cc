@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/src/construction/construction.h"
-#include "planner/src/tours/neighbours.h"
 #include "planner/sites.h"
+#include "planner/src/construction/construction.h"
 #include "planner/src/solve_context.h"
+#include "planner/src/tours/neighbours.h"
 #include "test_sites.h"
 #include "test_tours.h"
 

@@ -1,5 +1,5 @@
-#include "planner/src/solve_context.h"
 #include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/solve_context.h"
 
 #include <cstdlib>
 #include <limits>

@@ -8,16 +8,16 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/src/solve_context.h"
-#include "planner/src/construction/construction.h"
-#include "planner/src/bounds/exact.h"
-#include "planner/src/learning/exploration.h"
 #include "common/input_error.h"
-#include "planner/src/lin_kernighan/lin_kernighan.h"
 #include "planner/plan.h"
 #include "planner/problem.h"
-#include "planner/src/learning/q_learning.h"
 #include "planner/sites.h"
+#include "planner/src/bounds/exact.h"
+#include "planner/src/construction/construction.h"
+#include "planner/src/learning/exploration.h"
+#include "planner/src/learning/q_learning.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/solve_context.h"
 #include "test_sites.h"
 
 namespace romie::planner {

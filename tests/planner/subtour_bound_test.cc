@@ -1,13 +1,13 @@
-#include "planner/src/solve_context.h"
 #include "planner/src/bounds/subtour_bound.h"
+#include "planner/src/solve_context.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planner/src/construction/construction.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
+#include "planner/src/construction/construction.h"
 #include "test_sites.h"
 
 namespace romie::planner {

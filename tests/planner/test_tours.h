@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "planner/src/tours/array_tour.h"
-#include "planner/src/lin_kernighan/lin_kernighan.h"
 #include "planner/problem.h"
+#include "planner/src/lin_kernighan/lin_kernighan.h"
+#include "planner/src/tours/array_tour.h"
 
 namespace romie::planner::testing {
 

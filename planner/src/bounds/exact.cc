@@ -1,5 +1,5 @@
-#include "planner/src/solve_context.h"
 #include "planner/src/bounds/exact.h"
+#include "planner/src/solve_context.h"
 
 #include <cmath>
 #include <limits>

@@ -19,8 +19,8 @@
 #include <limits>
 #include <vector>
 
-#include "planner/src/bounds/held_karp_bound.h"
 #include "planner/problem.h"
+#include "planner/src/bounds/held_karp_bound.h"
 
 namespace romie::planner {
 

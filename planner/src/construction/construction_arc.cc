@@ -5,8 +5,8 @@
 #include <limits>
 #include <numeric>
 
-#include "planner/src/solve_context.h"
 #include "planner/src/construction/construction.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 namespace {

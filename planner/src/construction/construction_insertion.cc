@@ -2,9 +2,9 @@
 #include <limits>
 #include <tuple>
 
-#include "planner/src/construction/construction.h"
 #include "common/input_error.h"
 #include "planner/request_error.h"
+#include "planner/src/construction/construction.h"
 
 namespace romie::planner {
 namespace {

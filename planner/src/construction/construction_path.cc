@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "planner/src/solve_context.h"
 #include "planner/src/construction/construction.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 namespace {

@@ -7,8 +7,8 @@
 #include <limits>
 #include <numeric>
 
-#include "planner/src/solve_context.h"
 #include "planner/src/construction/construction.h"
+#include "planner/src/solve_context.h"
 
 namespace romie::planner {
 

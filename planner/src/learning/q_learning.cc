@@ -1,5 +1,5 @@
-#include "planner/src/solve_context.h"
 #include "planner/src/learning/q_learning.h"
+#include "planner/src/solve_context.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -9,10 +9,10 @@
 
 #include <sys/mman.h>
 
-#include "planner/src/learning/exploration.h"
-#include "planner/src/learning/greedy_prefix.h"
 #include "common/input_error.h"
 #include "planner/request_error.h"
+#include "planner/src/learning/exploration.h"
+#include "planner/src/learning/greedy_prefix.h"
 #include "planner/src/learning/row_leaders.h"
 #include "planner/src/learning/row_max.h"
 #include "planner/src/learning/whole_row_order.h"

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
+#include "planner/problem.h"
 #include "planner/src/tours/array_tour.h"
 #include "planner/src/tours/two_level_tour.h"
-#include "planner/problem.h"
 
 namespace romie::planner {
 

@@ -8,9 +8,9 @@
 #include <memory>
 #include <thread>
 
+#include "planner/src/deadline.h"
 #include "planner/src/lin_kernighan/edge_assembly.h"
 #include "planner/src/lin_kernighan/kicks.h"
-#include "planner/src/deadline.h"
 #include "planner/src/lin_kernighan/partition_crossover.h"
 
 namespace romie::planner {

@@ -10,10 +10,10 @@
 #include <random>
 #include <vector>
 
-#include "planner/src/tours/array_tour.h"
-#include "planner/src/tours/two_level_tour.h"
 #include "planner/problem.h"
 #include "planner/src/solve_context.h"
+#include "planner/src/tours/array_tour.h"
+#include "planner/src/tours/two_level_tour.h"
 
 namespace romie::planner {
 

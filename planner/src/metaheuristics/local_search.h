@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "planner/src/tours/array_tour.h"
 #include "planner/problem.h"
+#include "planner/src/tours/array_tour.h"
 
 namespace romie::planner {
 

@@ -1,5 +1,5 @@
-#include "planner/src/solve_context.h"
 #include "planner/src/metaheuristics/metaheuristics.h"
+#include "planner/src/solve_context.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // scenarios/*.yaml -> Scenario (format in scenarios/README.md)
 #include "common/input_error.h"
-#include "planner/solver.h"
 #include "common/yaml_reader.h"
+#include "planner/solver.h"
 #include "sim/mission/scenario.h"
 #include "sim/navigation/controller.h"
 #include "sim/navigation/local_planner.h"

@@ -4,8 +4,8 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include "common/input_error.h"
-#include "planner/sites.h"
 #include "common/yaml_reader.h"
+#include "planner/sites.h"
 #include "sim/world/world_description.h"
 
 namespace romie::sim {
