@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,10 @@ enum class Metric { Geodesic, Deg1e5, Planar };
 
 const char* to_string(Objective o);
 const char* to_string(Metric m);
-Objective parse_objective(const std::string& s);  // throws InputError naming --objective
-Metric parse_metric(const std::string& s);        // throws InputError naming --metric
+// by name (closed, open, path); nullopt for another
+std::optional<Objective> find_objective(const std::string& s);
+Objective parse_objective(const std::string& s);  // throws RequestError naming the field objective
+Metric parse_metric(const std::string& s);        // throws RequestError naming the field metric
 
 struct ProblemSpec {
   Objective objective = Objective::Closed;

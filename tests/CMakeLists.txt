@@ -24,6 +24,7 @@ add_executable(romie_tests
   sim/mission/observer_test.cc
   sim/navigation/grid_planner_test.cc
   sim/navigation/path_follower_test.cc
+  sim/navigation/turn_guard_test.cc
   sim/perception/lidar_test.cc
   sim/perception/occupancy_map_test.cc
   sim/world/physics_world_test.cc

@@ -13,7 +13,7 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
   const sim::WorldDescription world = sim::load_world(c.world);
   const robot::RobotDescription robot = robot::load_robot(c.robot);
   const Eigen::Vector3d start = world.start.value_or(Eigen::Vector3d::Zero());
-  const std::vector<sim::Obstacle> obstacles = sim::place_obstacles(world, {start.head<2>()});
+  const std::vector<sim::Obstacle> obstacles = sim::place_obstacles(world, sim::keep_out_points(world, {start.head<2>()}));
   sim::PhysicsSettings settings;
   settings.step_s = c.step_s;
   settings.solver_iterations = c.solver_iterations;

@@ -28,10 +28,15 @@ const char* to_string(Metric m) {
   return "?";
 }
 
-Objective parse_objective(const std::string& s) {
+std::optional<Objective> find_objective(const std::string& s) {
   if (s == "closed") return Objective::Closed;
   if (s == "open") return Objective::Open;
   if (s == "path") return Objective::Path;
+  return std::nullopt;
+}
+
+Objective parse_objective(const std::string& s) {
+  if (const auto o = find_objective(s)) return *o;
   throw RequestError("objective", "unknown objective '" + s + "' (closed, open or path)");
 }
 

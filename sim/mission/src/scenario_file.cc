@@ -49,8 +49,8 @@ Scenario load_scenario(const std::string& path) {
     yaml::reject_unknown_keys(doc, planner_node, {"solver", "objective", "start_site", "rl_params"}, "planner");
     m.solver = yaml::text(doc, planner_node, "solver", "");
     const std::string objective = yaml::text(doc, planner_node, "objective", "open");
-    if (objective == "open") m.objective = planner::Objective::Open;
-    else if (objective == "closed") m.objective = planner::Objective::Closed;
+    const auto parsed = planner::find_objective(objective);
+    if (parsed && *parsed != planner::Objective::Path) m.objective = *parsed;
     else yaml::fail(doc, planner_node["objective"], "planner.objective", "expected open or closed (a mission starts on a site and either ends anywhere or comes back)");
     m.start_site = static_cast<int>(yaml::integer(doc, planner_node, "start_site", 0, 0, s.sites.size() - 1));
     if (!m.solver.empty() && !planner::find_solver(m.solver))

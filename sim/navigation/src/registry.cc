@@ -34,30 +34,34 @@ const std::vector<ControllerEntry>& controllers() {
   return list;
 }
 
+template <class Entry>
+const Entry* find(const std::vector<Entry>& list, const std::string& name) {
+  for (const Entry& e : list)
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+template <class Entry>
+std::vector<std::string> names_of(const std::vector<Entry>& list) {
+  std::vector<std::string> names;
+  for (const Entry& e : list) names.push_back(e.name);
+  return names;
+}
+
 }  // namespace
 
 std::unique_ptr<LocalPlanner> make_local_planner(const std::string& name, int grid_side) {
-  for (const PlannerEntry& e : planners())
-    if (name == e.name) return e.make(grid_side);
-  return nullptr;
+  const PlannerEntry* e = find(planners(), name);
+  return e ? e->make(grid_side) : nullptr;
 }
 
-std::vector<std::string> local_planner_names() {
-  std::vector<std::string> names;
-  for (const PlannerEntry& e : planners()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> local_planner_names() { return names_of(planners()); }
 
 std::unique_ptr<Controller> make_controller(const std::string& name, const FollowerSettings& settings) {
-  for (const ControllerEntry& e : controllers())
-    if (name == e.name) return e.make(settings);
-  return nullptr;
+  const ControllerEntry* e = find(controllers(), name);
+  return e ? e->make(settings) : nullptr;
 }
 
-std::vector<std::string> controller_names() {
-  std::vector<std::string> names;
-  for (const ControllerEntry& e : controllers()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> controller_names() { return names_of(controllers()); }
 
 }  // namespace romie::sim
