@@ -1,6 +1,8 @@
 # Every external dependency is found here, once, and exposed as an imported target.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# SHA-256 of a run's inputs (OpenSSL's libcrypto)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/Geodesic.hpp REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)

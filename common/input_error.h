@@ -10,10 +10,11 @@ class InputError : public std::runtime_error {
  public:
   // `where` is a file name or an option name; line 0 means "no line" (whole file, or an option).
   InputError(const std::string& where, int line, const std::string& message)
-      : std::runtime_error(format(where, line, message)), where_(where), line_(line) {}
+      : std::runtime_error(format(where, line, message)), where_(where), line_(line), message_(message) {}
 
   const std::string& where() const { return where_; }
   int line() const { return line_; }
+  const std::string& message() const { return message_; }  // without the place
 
  private:
   static std::string format(const std::string& where, int line, const std::string& message) {
@@ -22,6 +23,13 @@ class InputError : public std::runtime_error {
   }
   std::string where_;
   int line_;
+  std::string message_;
 };
+
+// a value as a message shows it: at most `max` characters, then "..." (a bad field may be a
+// megabyte long)
+inline std::string excerpt(const std::string& value, std::size_t max = 40) {
+  return value.size() <= max ? value : value.substr(0, max) + "...";
+}
 
 }  // namespace romie

@@ -11,12 +11,11 @@ namespace romie::planner {
 
 class RequestError : public InputError {
  public:
-  RequestError(const std::string& field, const std::string& message) : InputError(field, 0, message), field_(field), message_(message) {}
+  RequestError(const std::string& field, const std::string& message) : InputError(field, 0, message), field_(field) {}
   const std::string& field() const { return field_; }
-  const std::string& message() const { return message_; }
 
  private:
-  std::string field_, message_;
+  std::string field_;
 };
 
 // the command-line option of a field: rl_params -> --rl-params

@@ -35,9 +35,11 @@ add_library(romie_sim_mission
   mission/src/leg.cc
   mission/src/metrics.cc
   mission/src/route_planning.cc
+  mission/src/run_record.cc
   mission/src/run_state.cc
   mission/src/scenario_file.cc
   mission/src/scheduler.cc
+  mission/src/site_checks.cc
   mission/src/site_outcome.cc
 )
 add_library(romie::sim_mission ALIAS romie_sim_mission)
@@ -47,7 +49,7 @@ target_link_libraries(romie_sim_mission
 
 add_library(romie_sim_report
   report/src/progress.cc
-  report/src/route_geojson.cc
+  report/src/map_geojson.cc
   report/src/run_directory.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)

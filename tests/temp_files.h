@@ -22,13 +22,15 @@ class TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
 
-  // write `text` to `name` inside the directory; returns the full path
+  // write `text` to `name` inside the directory (folders in `name` are made); returns the full path
   std::string write(const std::string& name, const std::string& text) const {
     const std::filesystem::path p = path_ / name;
+    std::filesystem::create_directories(p.parent_path());
     std::ofstream(p) << text;
     return p.string();
   }
   std::string path(const std::string& name) const { return (path_ / name).string(); }
+  std::string root() const { return path_.string(); }
 
  private:
   std::filesystem::path path_;

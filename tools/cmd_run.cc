@@ -1,12 +1,16 @@
 // romie run SCENARIO: run a mission headlessly into its run directory; exit 1 if not completed.
+// --dry-run checks and places everything and says what would run, without running it.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "sim/mission/scenario.h"
+#include "sim/mission/site_checks.h"
 #include "sim/report/progress.h"
 #include "sim/report/run_directory.h"
 #include "tools/cli_options.h"
@@ -18,19 +22,54 @@ namespace {
 struct RunArgs {
   std::string scenario, out;
   std::optional<std::uint64_t> seed;
-  bool no_render = false;
+  bool no_render = false, quiet = false, dry_run = false;
 };
+
+std::atomic<bool> interrupted{false};  // lock-free: a signal handler may set it
+
+extern "C" void on_stop_signal(int) { interrupted.store(true); }
+
+// SIGINT and SIGTERM end the run cleanly (end_reason interrupted, the directory written)
+void catch_stop_signals() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int dry_run(const sim::Scenario& scenario, std::uint64_t seed, const std::string& out,
+            const std::vector<sim::SiteConflict>& conflicts, const std::vector<sim::Obstacle>& obstacles) {
+  nlohmann::json plan = {{"scenario", scenario.name}, {"seed", seed},  {"out", out},
+                         {"sites", scenario.sites_xy.size()}, {"obstacles", obstacles.size()},
+                         {"solver", scenario.mission.solver.empty() ? "default" : scenario.mission.solver},
+                         {"objective", planner::to_string(scenario.mission.objective)},
+                         {"sites_against_obstacles", conflicts.size()}};
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const sim::InputFile& f : scenario.inputs) inputs.push_back({{"role", f.role}, {"path", f.path}, {"sha256", f.sha256}});
+  plan["inputs"] = inputs;
+  std::cout << plan.dump(2) << std::endl;
+  return 0;
+}
 
 int run_scenario(const RunArgs& a) {
   const sim::Scenario scenario = sim::load_scenario(a.scenario);
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   const std::string out = a.out.empty() ? "out/" + scenario.name : a.out;
-  sim::ProgressLine progress("romie run " + scenario.name, stderr);
+  sim::check_run_directory(out);
+  const std::vector<sim::Obstacle> obstacles = sim::place_obstacles(scenario.world, sim::keep_out_points(scenario.world, scenario.sites_xy));
+  const std::vector<sim::SiteConflict> conflicts = sim::sites_against_obstacles(scenario, obstacles);
+  if (!a.quiet)
+    for (const sim::SiteConflict& c : conflicts) std::cerr << "romie run: warning: " << c.message << "\n";
+  if (a.dry_run) return dry_run(scenario, seed, out, conflicts, obstacles);
+  const bool terminal = isatty(STDERR_FILENO);
+  sim::ProgressLine progress("romie run " + scenario.name, stderr, terminal);
   std::vector<sim::RunObserver*> observers;
-  if (isatty(STDERR_FILENO)) observers.push_back(&progress);
-  const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers);
+  if (!a.quiet) observers.push_back(&progress);
+  catch_stop_signals();
+  const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers, "--out", &interrupted);
   progress.finish();
-  if (!a.no_render) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";
+  if (!a.no_render && !a.quiet) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";
   std::cout << run.metrics.to_json().dump() << std::endl;
   return run.completed ? 0 : 1;
 }
@@ -39,11 +78,13 @@ int run_scenario(const RunArgs& a) {
 
 Command add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* r = app.add_subcommand("run", "run a mission scenario headlessly; writes metrics.json, events.jsonl, trajectory.csv, route.geojson");
+  CLI::App* r = app.add_subcommand("run", "run a mission scenario headlessly into its run directory (formats in docs/run-directory.md)");
   r->add_option("SCENARIO", a->scenario, "scenario file (scenarios/*.yaml)")->required();
-  r->add_option("--out", a->out, "run directory (default: out/<scenario name>)");
+  r->add_option("--out", a->out, "run directory (default: out/<scenario name>); an earlier run there is replaced");
   r->add_option("--seed", a->seed, "random seed (default: the scenario's)")->check(kSeed);
   r->add_flag("--no-render", a->no_render, "write no rendered frames");
+  r->add_flag("--quiet", a->quiet, "no progress and no warnings on stderr");
+  r->add_flag("--dry-run", a->dry_run, "check the scenario, place the obstacles, report sites against them, print what would run");
   return {r, [a] { return run_scenario(*a); }};
 }
 

@@ -32,6 +32,14 @@ void check_plan_type(const std::string& path, bool geographic) {
     throw InputError("--out", 0, "GeoJSON needs lat,lon sites; write .json or .csv for x,y sites");
 }
 
+// a CSV cell: quoted when it holds a comma or a quote (quotes doubled)
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 }  // namespace
 
 nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet& sites, std::uint64_t seed) {
@@ -44,6 +52,17 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
   j["start"] = r.start;
   if (r.end >= 0) j["end"] = r.end;
   j["order"] = r.order;
+  // the sites' own ids and names, in the order's order, when the file gave them
+  if (sites.has_ids()) {
+    nlohmann::json ids = nlohmann::json::array();
+    for (int k : r.order) ids.push_back(sites.id[k]);
+    j["order_ids"] = ids;
+  }
+  if (sites.has_names()) {
+    nlohmann::json names = nlohmann::json::array();
+    for (int k : r.order) names.push_back(sites.name[k]);
+    j["order_names"] = names;
+  }
   j["length_m"] = round_to(r.length, 1e-3);
   if (r.lower_bound) {
     j["lower_bound_m"] = round_to(*r.lower_bound, 1e-3);
@@ -97,10 +116,14 @@ void write_plan(const std::string& path, const planner::PlanResult& r, const pla
   if (ext == ".json") {
     text << answer.dump(2) << "\n";
   } else if (ext == ".csv") {
-    text << "seq,site," << (geo ? "lat,lon" : "x,y") << "\n";
+    text << "seq,site," << (sites.has_ids() ? "id," : "") << (geo ? "lat,lon" : "x,y") << "\n";
     std::vector<int> seq = r.order;
     if (r.objective == planner::Objective::Closed) seq.push_back(r.order.front());
-    for (size_t k = 0; k < seq.size(); ++k) text << k << "," << seq[k] << "," << sites.a[seq[k]] << "," << sites.b[seq[k]] << "\n";
+    for (size_t k = 0; k < seq.size(); ++k) {
+      text << k << "," << seq[k] << ",";
+      if (sites.has_ids()) text << csv_cell(sites.id[seq[k]]) << ",";
+      text << sites.a[seq[k]] << "," << sites.b[seq[k]] << "\n";
+    }
   } else {  // .geojson
     nlohmann::json coords = nlohmann::json::array();
     std::vector<int> seq = r.order;

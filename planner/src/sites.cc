@@ -59,9 +59,9 @@ double parse_number(const std::string& text, const std::string& file, int line,
   auto [ptr, ec] = std::from_chars(first, last, v);
   if (text.empty()) throw InputError(file, line, "field '" + field + "' is empty");
   if (ec != std::errc() || ptr != last)
-    throw InputError(file, line, "field '" + field + "' is not a number: '" + text + "'");
+    throw InputError(file, line, "field '" + field + "' is not a number: '" + excerpt(text) + "'");
   if (!std::isfinite(v))
-    throw InputError(file, line, "field '" + field + "' is not finite: '" + text + "'");
+    throw InputError(file, line, "field '" + field + "' is not finite: '" + excerpt(text) + "'");
   return v;
 }
 
@@ -73,11 +73,29 @@ void check_geographic(double lat, double lon, const std::string& file, int line,
     throw InputError(file, line, where_lon + " " + std::to_string(lon) + " is outside [-180, 180]");
 }
 
-// records duplicates (same coordinates) and checks the minimum count
+// a site's id or name must be text a JSON record can carry (nlohmann refuses invalid UTF-8 when
+// it writes)
+void check_text(const std::string& text, const std::string& file, int line, const std::string& field) {
+  try {
+    (void)nlohmann::json(text).dump();
+  } catch (const nlohmann::json::type_error&) {
+    throw InputError(file, line, field + " is not valid UTF-8");
+  }
+}
+
+// records duplicates (same coordinates), checks the minimum count and that ids are unique
 void finish(SiteSet& s, int last_line) {
   if (s.size() < 2)
     throw InputError(s.source, last_line,
                      "needs at least 2 sites, found " + std::to_string(s.size()));
+  std::map<std::string, int> ids;
+  for (int i = 0; i < s.size(); ++i) {
+    if (s.id[i].empty()) continue;
+    const auto [it, inserted] = ids.emplace(s.id[i], i);
+    if (!inserted)
+      throw InputError(s.source, s.line[i], "site id '" + excerpt(s.id[i]) + "' repeats site " + std::to_string(it->second) +
+                                                (s.line[it->second] > 0 ? " (line " + std::to_string(s.line[it->second]) + ")" : ""));
+  }
   std::map<std::pair<double, double>, int> seen;
   for (int i = 0; i < s.size(); ++i) {
     auto [it, inserted] = seen.emplace(std::make_pair(s.a[i], s.b[i]), i);
@@ -92,7 +110,7 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
   s.source = name;
   std::string row;
   int line = 0;
-  int col_a = -1, col_b = -1;
+  int col_a = -1, col_b = -1, col_id = -1, col_name = -1;
   size_t columns = 0;
   std::string name_a, name_b;
   while (std::getline(in, row)) {
@@ -112,6 +130,7 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
       };
       const int lat = pick({"lat", "latitude"}), lon = pick({"lon", "lng", "long", "longitude"});
       const int x = pick({"x"}), y = pick({"y"});
+      col_id = pick({"id"}), col_name = pick({"name"});
       if (lat >= 0 && lon >= 0) {
         s.kind = CoordinateKind::Geographic;
         col_a = lat, col_b = lon, name_a = "lat", name_b = "lon";
@@ -144,6 +163,10 @@ SiteSet parse_sites_csv(std::istream& in, const std::string& name) {
     s.a.push_back(a);
     s.b.push_back(b);
     s.line.push_back(line);
+    s.id.push_back(col_id >= 0 ? cells[col_id] : "");
+    s.name.push_back(col_name >= 0 ? cells[col_name] : "");
+    check_text(s.id.back(), name, line, "field 'id'");
+    check_text(s.name.back(), name, line, "field 'name'");
   }
   if (col_a < 0) throw InputError(name, line, "file is empty: expected a header lat,lon or x,y");
   finish(s, line);
@@ -159,9 +182,14 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
     const size_t upto = std::min(static_cast<size_t>(e.byte), text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
     throw InputError(name, line, std::string("invalid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // a number out of range (1e400), ...
+    throw InputError(name, 0, std::string("invalid JSON: ") + e.what());
   }
-  if (!doc.is_object() || doc.value("type", "") != "FeatureCollection" || !doc.contains("features") ||
-      !doc["features"].is_array())
+  // a member that must be a string: anything else (a number, an object) is not that string
+  auto is_text = [](const nlohmann::json& o, const char* key, const char* value) {
+    return o.is_object() && o.contains(key) && o[key].is_string() && o[key].get<std::string>() == value;
+  };
+  if (!is_text(doc, "type", "FeatureCollection") || !doc.contains("features") || !doc["features"].is_array())
     throw InputError(name, 1, "expected a GeoJSON FeatureCollection with a 'features' array");
   SiteSet s;
   s.source = name;
@@ -173,7 +201,7 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
     if (!f.is_object() || !f.contains("geometry") || !f["geometry"].is_object())
       throw InputError(name, 0, field + ": missing geometry");
     const auto& g = f["geometry"];
-    if (g.value("type", "") != "Point")
+    if (!is_text(g, "type", "Point"))
       throw InputError(name, 0, field + ".type: expected \"Point\"");
     if (!g.contains("coordinates") || !g["coordinates"].is_array() || g["coordinates"].size() < 2 ||
         !g["coordinates"][0].is_number() || !g["coordinates"][1].is_number())
@@ -185,6 +213,21 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
     s.a.push_back(lat);
     s.b.push_back(lon);
     s.line.push_back(0);
+    // a feature's id (RFC 7946 3.2: a string or a number), or properties.id; properties.name
+    const std::string at = "features[" + std::to_string(i) + "]";
+    const nlohmann::json* props = f.contains("properties") && f["properties"].is_object() ? &f["properties"] : nullptr;
+    const nlohmann::json* id = f.contains("id") ? &f["id"] : props && props->contains("id") ? &(*props)["id"] : nullptr;
+    std::string id_text;
+    if (id && id->is_string()) id_text = id->get<std::string>();
+    else if (id && id->is_number_integer()) id_text = id->dump();
+    else if (id && !id->is_null()) throw InputError(name, 0, at + ".id: expected a string or a whole number");
+    std::string name_text;
+    if (props && props->contains("name") && !(*props)["name"].is_null()) {
+      if (!(*props)["name"].is_string()) throw InputError(name, 0, at + ".properties.name: expected a string");
+      name_text = (*props)["name"].get<std::string>();
+    }
+    s.id.push_back(id_text);
+    s.name.push_back(name_text);
   }
   finish(s, 0);
   return s;

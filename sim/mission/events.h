@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/sites.h"
 #include "sim/mission/site_outcome.h"
 
 namespace romie::sim {
@@ -59,21 +60,28 @@ struct RecoveryEvent {
   bool backed_up = false;
 };
 struct ReturnStartEvent {};
+struct SiteNotReachedEvent {  // at the end of a run cut short: a site it never got to
+  int site = -1;
+};
 struct MissionEndEvent {
   EndReason end;
 };
 
 using EventData = std::variant<PlanEvent, MissionStartEvent, LegStartEvent, DrillStartEvent, DrillEndEvent, SkipEvent, ReplanEvent,
-                               CollisionEvent, StuckEvent, RecoveryEvent, ReturnStartEvent, MissionEndEvent>;
+                               CollisionEvent, StuckEvent, RecoveryEvent, ReturnStartEvent, SiteNotReachedEvent, MissionEndEvent>;
 
 struct Event {
   double t = 0;  // simulated seconds
   EventData data;
 
   // the `type` written with it: plan, mission_start, leg_start, drill_start, drill_end, skip,
-  // replan, collision, stuck, recovery, return_start, mission_end
+  // replan, collision, stuck, recovery, return_start, site_not_reached, mission_end
   const char* type() const;
-  nlohmann::json to_json() const;
+  // with `sites`, an event about a site also carries its id and name (site_id, site_name) when
+  // the site file gave them
+  nlohmann::json to_json(const planner::SiteSet* sites = nullptr) const;
+  // the site the event is about; -1 for none
+  int site() const;
   template <class T>
   const T* as() const { return std::get_if<T>(&data); }
 };

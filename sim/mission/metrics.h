@@ -5,11 +5,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sim/mission/scenario.h"
 #include "sim/mission/site_outcome.h"
 
 namespace romie::sim {
@@ -20,14 +22,21 @@ struct WallTimes {
 };
 
 struct Metrics {
+  // what ran: enough to run it again (`command`) and to tell two records' inputs apart
   std::string scenario;
+  std::vector<InputFile> inputs;
+  std::string command;               // romie run SCENARIO --seed N
+  std::string version, build_type;   // of romie
+  std::string renderer = "none";     // no frames yet
   std::uint64_t seed = 0;
+  std::optional<std::uint64_t> world_seed;
   bool completed = false;
   EndReason end;
-  double time_to_complete_s = 0;  // simulated, at the end of the run
+  double time_to_complete_s = 0;  // simulated, at the end of the run (written only when completed)
   int drill_stops = 0;
   std::size_t sites_total = 0;
-  std::vector<SiteOutcome> sites;  // in the order the robot handled them
+  std::vector<SiteOutcome> sites;  // every site, in the order the robot handled them, those not reached last
+  std::vector<std::string> site_ids, site_names;  // from the site file, by site index (empty: it gave none)
   double distance_driven_m = 0, planned_length_m = 0;
   std::string solver;
   int collisions = 0;
@@ -40,6 +49,7 @@ struct Metrics {
   WallTimes wall_breakdown;
 
   std::size_t sites_skipped() const;
+  std::size_t sites_not_reached() const;
   double real_time_factor() const { return wall_time_s > 0 ? time_to_complete_s / wall_time_s : 0.0; }
   nlohmann::json to_json() const;
 };

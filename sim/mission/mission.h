@@ -5,6 +5,7 @@
 // its scenario and seed (wall-clock time is measured for the report, never used).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +16,9 @@
 namespace romie::sim {
 
 // run the scenario with `seed` (sensor noise and planner); the observers see the run as it goes
-// and must outlive the call
-RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::vector<RunObserver*>& observers = {});
+// and must outlive the call. When `interrupt` turns true (a signal handler's flag) the run ends
+// where it stands, end_reason interrupted, with what was done so far.
+RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::vector<RunObserver*>& observers = {},
+                      const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace romie::sim

@@ -4,6 +4,7 @@
 // write it; observers read it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -64,6 +65,9 @@ struct RunState {
   std::vector<int> planned_order;  // the first plan's, start site first
   std::vector<int> queue;          // sites still to visit, in order
   int target_site = -1;            // the current leg's site; -1 between legs and on the way back
+  int leg = 0;                     // legs begun so far
+  Phase phase = Phase::Waiting;    // what the trajectory's next samples say the robot is doing
+  const std::atomic<bool>* interrupt = nullptr;  // set from outside (SIGINT): end the run where it stands
   double planned_length_m = 0;
   std::string solver;
 

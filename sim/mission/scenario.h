@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,23 @@
 
 namespace romie::sim {
 
+// a file a run read, as its record names it
+struct InputFile {
+  std::string role;      // scenario, world, robot, robot_urdf, sites
+  std::string path;      // as given (on the command line, or as the scenario writes it)
+  std::string resolved;  // the path that was opened
+  std::string sha256;    // of its contents
+};
+
 struct Scenario {
   std::string path, name;
+  std::vector<InputFile> inputs;            // every file the scenario read, the scenario first
   WorldDescription world;
   robot::RobotDescription robot;
   planner::SiteSet sites;
   std::vector<Eigen::Vector2d> sites_xy;    // local metres in the world's frame
   std::uint64_t seed = 1;
+  std::optional<std::uint64_t> world_seed;  // set: every generated field reseeded from it
   MissionSettings mission;
   PhysicsSettings physics;
   MappingSettings mapping;

@@ -34,7 +34,7 @@ class Scheduler final {
 
   // record an event at the present time and tell the observers
   void record(EventData data);
-  // a trajectory sample of base_link now
+  // a trajectory sample of base_link now (it replaces the last one when the clock has not moved)
   void sample();
 
  private:

@@ -7,8 +7,12 @@
 
 namespace romie::sim {
 
-enum class SiteStatus { Drilled, Skipped };
-const char* to_string(SiteStatus s);  // "drilled", "skipped"
+enum class SiteStatus {
+  Drilled,
+  Skipped,     // given up, with a reason
+  NotReached,  // the run ended (time cap, interruption) before the robot got to it
+};
+const char* to_string(SiteStatus s);  // "drilled", "skipped", "not_reached"
 
 // why a site was given up
 enum class SkipCause {
@@ -30,16 +34,16 @@ struct SiteOutcome {
   int site = -1;
   SiteStatus status = SiteStatus::Drilled;
   std::optional<SkipReason> skip;  // set when skipped
-  double time_s = 0;               // when it was drilled or skipped
+  double time_s = 0;               // when it was drilled, skipped, or found not reached at the end
   double arrival_error_m = 0;      // base_link's distance from the site when the drill started
 };
 
-enum class EndCause { AllSitesDone, TimeCap, ReturnFailed };
+enum class EndCause { AllSitesDone, TimeCap, ReturnFailed, Interrupted };
 
 struct EndReason {
   EndCause cause = EndCause::AllSitesDone;
   std::optional<SkipReason> return_failure;  // ReturnFailed: why the way back was given up
-  std::string text() const;                  // "all_sites_done", "time_cap", "return_failed: ..."
+  std::string text() const;                  // "all_sites_done", "time_cap", "return_failed: ...", "interrupted"
 };
 
 }  // namespace romie::sim

@@ -1,9 +1,11 @@
-// A run directory: metrics.json, events.jsonl, trajectory.csv and route.geojson, each written
-// through a temporary file and renamed, metrics.json last, so a directory with a metrics.json
-// holds a whole run. The one way a scenario is run into a directory (romie run, and romie check
-// to come).
+// A run directory (formats in docs/run-directory.md): metrics.json, events.jsonl, trajectory.csv,
+// route.geojson and obstacles.geojson (route_local.json and obstacles_local.json on a planar
+// world). Written whole into a temporary directory beside it and renamed into place, so a killed
+// run never leaves a directory that looks complete and a rerun keeps no file of an earlier one.
+// The one way a scenario is run into a directory (romie run, and romie check to come).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,12 +16,22 @@
 
 namespace romie::sim {
 
-// write `run` into `dir` (created if need be); throws InputError naming `where` (the option or
-// key that named the directory) when it cannot
+// write `run` as the directory `dir`, replacing an earlier run directory there; throws
+// InputError naming `where` (the option that named it) when it cannot, or when `dir` exists and
+// is not a run directory (it is never emptied)
 void write_run(const std::string& dir, const Scenario& scenario, const RunRecord& run, const std::string& where = "--out");
 
-// run the scenario with `seed` and the observers, then write its directory
+// throws InputError naming `where` unless `dir` can become a run directory: checked before a run,
+// not after hours of it
+void check_run_directory(const std::string& dir, const std::string& where = "--out");
+
+// run the scenario with `seed` and the observers, then write its directory (see run_mission for
+// `interrupt`)
 RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const std::string& dir,
-                           const std::vector<RunObserver*>& observers = {}, const std::string& where = "--out");
+                           const std::vector<RunObserver*>& observers = {}, const std::string& where = "--out",
+                           const std::atomic<bool>* interrupt = nullptr);
+
+// trajectory.csv's text
+std::string trajectory_csv(const Scenario& scenario, const RunRecord& run);
 
 }  // namespace romie::sim

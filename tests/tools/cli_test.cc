@@ -327,8 +327,8 @@ TEST(CliRun, WritesTheRunDirectory) {
   }
   EXPECT_GT(lines, 10);
   EXPECT_EQ(skips, 1);
-  EXPECT_EQ(slurp(out + "/trajectory.csv").substr(0, 12), "t,x,y,yaw,v\n");
-  const auto route = nlohmann::json::parse(slurp(out + "/route.geojson"));
+  EXPECT_EQ(slurp(out + "/trajectory.csv").substr(0, 12), "t_s,x_m,y_m,");
+  const auto route = nlohmann::json::parse(slurp(out + "/route_local.json"));  // a planar world
   EXPECT_EQ(route["type"], "FeatureCollection");
   EXPECT_EQ(route["features"][0]["geometry"]["type"], "LineString");
   EXPECT_EQ(route["features"][0]["geometry"]["coordinates"].size(), 6u);  // the planned order through the six sites

@@ -72,6 +72,8 @@ LegResult drive_leg(RunState& s, Scheduler& scheduler, const Eigen::Vector2d& go
   const Eigen::Vector2d from = s.position();
   Leg leg(s.scenario.mission, goal, from, s.now_s(), v_max);
   s.controller->set_path({});
+  ++s.leg;
+  s.phase = Phase::Driving;
   if (s.target_site >= 0) scheduler.record(LegStartEvent{s.target_site, (goal - from).norm()});
   while (true) {
     const BaseState b = s.physics->base_state();
@@ -82,6 +84,7 @@ LegResult drive_leg(RunState& s, Scheduler& scheduler, const Eigen::Vector2d& go
       case LegCheck::Reached: return {LegResult::End::Reached, std::nullopt};
       case LegCheck::Continue: break;
     }
+    if (s.interrupt && s.interrupt->load(std::memory_order_relaxed)) return {LegResult::End::Interrupted, std::nullopt};
     if (scheduler.sense_due()) scheduler.sense();
     if (scheduler.control_due()) {
       if (const auto why = local_planning(s, leg, xy)) return skipped(s, *why);

@@ -12,7 +12,7 @@
 namespace romie::sim {
 
 struct LegResult {
-  enum class End { Reached, Skipped, TimeCap } end = End::Reached;
+  enum class End { Reached, Skipped, TimeCap, Interrupted } end = End::Reached;
   std::optional<SkipReason> reason;  // Skipped: why
 };
 

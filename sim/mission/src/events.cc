@@ -1,5 +1,7 @@
 #include "sim/mission/events.h"
 
+#include "sim/mission/rounding.h"
+
 namespace romie::sim {
 
 namespace {
@@ -18,43 +20,65 @@ struct TypeName {
   const char* operator()(const StuckEvent&) const { return "stuck"; }
   const char* operator()(const RecoveryEvent&) const { return "recovery"; }
   const char* operator()(const ReturnStartEvent&) const { return "return_start"; }
+  const char* operator()(const SiteNotReachedEvent&) const { return "site_not_reached"; }
   const char* operator()(const MissionEndEvent&) const { return "mission_end"; }
 };
 
 // each event's own fields (t and type are added by Event::to_json)
 struct Fields {
   json operator()(const PlanEvent& e) const {
-    json j = {{"solver", e.solver}, {"length_m", e.length_m}, {"order", e.order}};
+    json j = {{"solver", e.solver}, {"length_m", to_mm(e.length_m)}, {"order", e.order}};
     if (e.learning) j["learning"] = *e.learning;
     return j;
   }
   json operator()(const MissionStartEvent& e) const { return {{"sites", e.sites}, {"obstacles", e.obstacles}, {"start_site", e.start_site}}; }
-  json operator()(const LegStartEvent& e) const { return {{"site", e.site}, {"distance_m", e.distance_m}}; }
-  json operator()(const DrillStartEvent& e) const { return {{"site", e.site}, {"position_error_m", e.position_error_m}}; }
+  json operator()(const LegStartEvent& e) const { return {{"site", e.site}, {"distance_m", to_mm(e.distance_m)}}; }
+  json operator()(const DrillStartEvent& e) const { return {{"site", e.site}, {"position_error_m", to_mm(e.position_error_m)}}; }
   json operator()(const DrillEndEvent& e) const { return {{"site", e.site}, {"drill_stops", e.drill_stops}}; }
   json operator()(const SkipEvent& e) const { return {{"site", e.site}, {"reason", e.reason.text()}}; }
   json operator()(const ReplanEvent& e) const {
     json j = {{"reason", "site " + std::to_string(e.skipped_site) + " skipped"}, {"remaining", e.order.size()}, {"order", e.order}};
-    if (e.length_m) j["length_m"] = *e.length_m;
+    if (e.length_m) j["length_m"] = to_mm(*e.length_m);
     return j;
   }
   json operator()(const CollisionEvent& e) const {
     return {{"obstacle", e.obstacle}, {"obstacle_name", e.obstacle_name}, {"robot_part", e.robot_part}};
   }
-  json operator()(const StuckEvent& e) const { return {{"site", e.site}, {"distance_m", e.distance_m}}; }
+  json operator()(const StuckEvent& e) const { return {{"site", e.site}, {"distance_m", to_mm(e.distance_m)}}; }
   json operator()(const RecoveryEvent& e) const { return {{"site", e.site}, {"attempt", e.attempt}, {"backed_up", e.backed_up}}; }
   json operator()(const ReturnStartEvent&) const { return json::object(); }
+  json operator()(const SiteNotReachedEvent& e) const { return {{"site", e.site}}; }
   json operator()(const MissionEndEvent& e) const { return {{"end_reason", e.end.text()}}; }
+};
+
+// the site of the events that are about one
+struct SiteOf {
+  int operator()(const LegStartEvent& e) const { return e.site; }
+  int operator()(const DrillStartEvent& e) const { return e.site; }
+  int operator()(const DrillEndEvent& e) const { return e.site; }
+  int operator()(const SkipEvent& e) const { return e.site; }
+  int operator()(const StuckEvent& e) const { return e.site; }
+  int operator()(const RecoveryEvent& e) const { return e.site; }
+  int operator()(const SiteNotReachedEvent& e) const { return e.site; }
+  template <class Other>
+  int operator()(const Other&) const { return -1; }
 };
 
 }  // namespace
 
 const char* Event::type() const { return std::visit(TypeName{}, data); }
 
-nlohmann::json Event::to_json() const {
+int Event::site() const { return std::visit(SiteOf{}, data); }
+
+nlohmann::json Event::to_json(const planner::SiteSet* sites) const {
   json j = std::visit(Fields{}, data);
-  j["t"] = t;
+  j["t"] = to_ms(t);
   j["type"] = type();
+  const int k = site();
+  if (sites && k >= 0 && k < sites->size()) {
+    if (sites->has_ids()) j["site_id"] = sites->id[k];
+    if (sites->has_names()) j["site_name"] = sites->name[k];
+  }
   return j;
 }
 

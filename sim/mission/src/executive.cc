@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "common/version.h"
 #include "sim/mission/mission.h"
 #include "sim/mission/route_planning.h"
 #include "sim/mission/run_state.h"
@@ -22,6 +23,8 @@ double first_heading(const Scenario& s, const std::vector<int>& order) {
 void drill(RunState& s, Scheduler& scheduler, int site) {
   scheduler.stop();
   const double error = (s.position() - s.scenario.sites_xy[site]).norm();
+  s.phase = Phase::Drilling;
+  scheduler.sample();
   scheduler.record(DrillStartEvent{site, error});
   const robot::AugerParams& auger = s.scenario.robot.auger;
   const double feed = auger.stroke_m / auger.feed_speed_mps;
@@ -31,6 +34,7 @@ void drill(RunState& s, Scheduler& scheduler, int site) {
   scheduler.hold(feed);
   s.physics->robot().place_auger(0);
   scheduler.sample();
+  s.phase = Phase::Waiting;
   ++s.counters.drilled;
   s.sites.push_back({site, SiteStatus::Drilled, std::nullopt, s.now_s(), error});
   scheduler.record(DrillEndEvent{site, s.counters.drilled});
@@ -51,11 +55,41 @@ void skip(RunState& s, Scheduler& scheduler, int site, const SkipReason& why) {
   scheduler.record(ReplanEvent{site, r.order, r.length_m});
 }
 
+// a run cut short leaves sites it never got to: the leg it was on first, then the rest in order
+void account_for_the_rest(RunState& s, Scheduler& scheduler, int cut_leg_site) {
+  std::vector<char> handled(s.scenario.sites_xy.size(), 0);
+  for (const SiteOutcome& o : s.sites) handled[o.site] = 1;
+  std::vector<int> rest;
+  if (cut_leg_site >= 0) rest.push_back(cut_leg_site);
+  rest.insert(rest.end(), s.queue.begin(), s.queue.end());
+  for (int k = 0; k < static_cast<int>(handled.size()); ++k) rest.push_back(k);  // any the queue no longer held
+  for (int site : rest) {
+    if (handled[site]) continue;
+    handled[site] = 1;
+    s.sites.push_back({site, SiteStatus::NotReached, std::nullopt, s.now_s(), 0});
+    scheduler.record(SiteNotReachedEvent{site});
+  }
+}
+
+// how to run this again: the scenario as given and the seed
+std::string command_of(const Scenario& s, std::uint64_t seed) {
+  const std::string& path = s.inputs.empty() ? s.path : s.inputs.front().path;
+  const bool plain = path.find_first_of(" '\"\\$`") == std::string::npos;
+  return "romie run " + (plain ? path : "'" + path + "'") + " --seed " + std::to_string(seed);
+}
+
 Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, double wall_s) {
   const ContactMonitor& c = s.physics->contacts();
   const SimClock& clock = s.physics->clock();
   Metrics m;
   m.scenario = s.scenario.name;
+  m.inputs = s.scenario.inputs;
+  m.command = command_of(s.scenario, s.seed);
+  m.version = version();
+  m.build_type = build_type();
+  m.world_seed = s.scenario.world_seed;
+  m.site_ids = s.scenario.sites.id;
+  m.site_names = s.scenario.sites.name;
   m.seed = s.seed;
   m.completed = completed;
   m.end = end;
@@ -83,10 +117,12 @@ Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, doub
 
 }  // namespace
 
-RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::vector<RunObserver*>& observers) {
+RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::vector<RunObserver*>& observers,
+                      const std::atomic<bool>* interrupt) {
   const WallClock::time_point wall_start = WallClock::now();
   const MissionSettings& m = scenario.mission;
   RunState s(scenario, seed);
+  s.interrupt = interrupt;
   RoutePlan route;
   {
     Stopwatch w(&s.wall.route_planning);
@@ -104,14 +140,16 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
 
   s.queue = route.order;
   EndReason end;
+  int cut_leg_site = -1;
   while (!s.queue.empty()) {
     const int site = s.queue.front();
     s.queue.erase(s.queue.begin());
     s.target_site = site;
     const LegResult leg = drive_leg(s, scheduler, scenario.sites_xy[site], v_max);
     s.target_site = -1;
-    if (leg.end == LegResult::End::TimeCap) {
-      end.cause = EndCause::TimeCap;
+    if (leg.end == LegResult::End::TimeCap || leg.end == LegResult::End::Interrupted) {
+      end.cause = leg.end == LegResult::End::TimeCap ? EndCause::TimeCap : EndCause::Interrupted;
+      cut_leg_site = site;
       break;
     }
     if (leg.end == LegResult::End::Reached) drill(s, scheduler, site);
@@ -121,10 +159,13 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
     scheduler.record(ReturnStartEvent{});
     const LegResult back = drive_leg(s, scheduler, scenario.sites_xy[m.start_site], v_max);
     if (back.end == LegResult::End::TimeCap) end.cause = EndCause::TimeCap;
+    else if (back.end == LegResult::End::Interrupted) end.cause = EndCause::Interrupted;
     else if (back.end == LegResult::End::Skipped) end = {EndCause::ReturnFailed, back.reason};
     else scheduler.stop();
   }
+  s.phase = Phase::Waiting;
   scheduler.sample();
+  account_for_the_rest(s, scheduler, cut_leg_site);
   scheduler.record(MissionEndEvent{end});
   const bool completed = end.cause == EndCause::AllSitesDone;
   RunRecord record;
@@ -133,6 +174,7 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
   record.trajectory = std::move(s.trajectory);
   record.planned_order = s.planned_order;
   record.sites = s.sites;
+  record.obstacles = s.obstacles;
   record.completed = completed;
   return record;
 }

@@ -1,5 +1,7 @@
 #include "sim/mission/metrics.h"
 
+#include "sim/mission/rounding.h"
+
 namespace romie::sim {
 
 std::size_t Metrics::sites_skipped() const {
@@ -8,42 +10,69 @@ std::size_t Metrics::sites_skipped() const {
   return k;
 }
 
+std::size_t Metrics::sites_not_reached() const {
+  std::size_t k = 0;
+  for (const SiteOutcome& s : sites) k += s.status == SiteStatus::NotReached;
+  return k;
+}
+
 nlohmann::json Metrics::to_json() const {
-  nlohmann::json skipped = nlohmann::json::array(), in_order = nlohmann::json::array();
-  for (const SiteOutcome& r : sites) {
-    if (r.status == SiteStatus::Skipped) skipped.push_back({{"site", r.site}, {"reason", r.skip ? r.skip->text() : ""}, {"t", r.time_s}});
-    in_order.push_back({{"site", r.site}, {"outcome", to_string(r.status)}, {"t", r.time_s}});
+  // every site in the site file's order, with what became of it and when it was handled
+  std::vector<nlohmann::json> by_site(sites_total, nullptr);
+  nlohmann::json skipped = nlohmann::json::array();
+  for (std::size_t k = 0; k < sites.size(); ++k) {
+    const SiteOutcome& r = sites[k];
+    nlohmann::json j = {{"site", r.site}, {"status", to_string(r.status)}};
+    if (!site_ids.empty() && !site_ids[r.site].empty()) j["id"] = site_ids[r.site];
+    if (!site_names.empty() && !site_names[r.site].empty()) j["name"] = site_names[r.site];
+    j["t"] = r.status == SiteStatus::NotReached ? nlohmann::json(nullptr) : nlohmann::json(to_ms(r.time_s));
+    j["order"] = r.status == SiteStatus::NotReached ? nlohmann::json(nullptr) : nlohmann::json(k);
+    if (r.status == SiteStatus::Drilled) j["position_error_m"] = to_mm(r.arrival_error_m);
+    if (r.skip) {
+      j["reason"] = r.skip->text();
+      skipped.push_back({{"site", r.site}, {"reason", r.skip->text()}, {"t", to_ms(r.time_s)}});
+    }
+    if (r.site >= 0 && static_cast<std::size_t>(r.site) < sites_total) by_site[r.site] = j;
   }
+  nlohmann::json inputs_json = nlohmann::json::array();
+  for (const InputFile& f : inputs) inputs_json.push_back({{"role", f.role}, {"path", f.path}, {"sha256", f.sha256}});
   const WallTimes& w = wall_breakdown;
   return {
       {"scenario", scenario},
+      {"inputs", inputs_json},
+      {"command", command},
+      {"romie", {{"version", version}, {"build_type", build_type}}},
+      {"renderer", renderer},
       {"seed", seed},
+      {"world_seed", world_seed ? nlohmann::json(*world_seed) : nlohmann::json(nullptr)},
       {"completed", completed},
       {"end_reason", end.text()},
-      {"time_to_complete_s", time_to_complete_s},
+      {"time_to_complete_s", completed ? nlohmann::json(to_ms(time_to_complete_s)) : nlohmann::json(nullptr)},
+      {"sim_time_s", to_ms(time_to_complete_s)},
       {"drill_stops", drill_stops},
       {"sites_total", sites_total},
-      {"sites_skipped", skipped.size()},
+      {"sites_skipped", sites_skipped()},
+      {"sites_not_reached", sites_not_reached()},
       {"skipped", skipped},
-      {"sites_in_order", in_order},
-      {"distance_driven_m", distance_driven_m},
-      {"planned_length_m", planned_length_m},
+      {"sites", by_site},
+      {"distance_driven_m", to_mm(distance_driven_m)},
+      {"planned_length_m", to_mm(planned_length_m)},
       {"solver", solver},
       {"collisions", collisions},
-      {"min_clearance_m", min_clearance_m},
+      {"min_clearance_m", to_mm(min_clearance_m)},
       {"replans", replans},
       {"recoveries", recoveries},
       {"local_plans", local_plans},
       {"lidar_scans", lidar_scans},
       {"map_insertions", map_insertions},
       {"physics_steps", physics_steps},
-      {"driving_time_s", driving_time_s},
+      {"driving_time_s", to_ms(driving_time_s)},
       {"obstacles", obstacles},
-      {"wall_time_s", wall_time_s},
-      {"real_time_factor", real_time_factor()},
+      {"wall_time_s", to_ms(wall_time_s)},
+      {"real_time_factor", rounded(real_time_factor(), 0.1)},
       {"wall_time_breakdown_s",
-       {{"physics", w.physics}, {"lidar", w.lidar}, {"mapping", w.mapping}, {"local_planning", w.local_planning},
-        {"control", w.control}, {"route_planning", w.route_planning}}},
+       {{"physics", to_ms(w.physics)}, {"lidar", to_ms(w.lidar)}, {"mapping", to_ms(w.mapping)}, {"local_planning", to_ms(w.local_planning)},
+        {"control", to_ms(w.control)}, {"route_planning", to_ms(w.route_planning)}}},
   };
 }
 

@@ -1,4 +1,9 @@
 // scenarios/*.yaml -> Scenario (format in scenarios/README.md)
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "common/file_digest.h"
 #include "common/input_error.h"
 #include "common/yaml_reader.h"
 #include "planner/solver.h"
@@ -16,6 +21,33 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// a file the scenario names under `key`: loaded by `load`; an error about the file as a whole
+// (it cannot be opened, it is a folder) says where its name came from
+// (scenario.yaml:2: world: worlds/x.yaml: cannot open file)
+template <class Load>
+auto load_named(const yaml::Document& doc, const std::string& key, Scenario* s, Load load) {
+  const std::string given = yaml::text(doc, doc.root, key, "", true);
+  const std::string resolved = yaml::resolve_path(doc, given);
+  try {
+    auto loaded = load(resolved);
+    s->inputs.push_back({key, given, resolved, sha256_of_file(resolved)});
+    return loaded;
+  } catch (const InputError& e) {
+    if (e.where() != resolved || e.line() > 0) throw;
+    yaml::fail(doc, doc.root[key], key, given + ": " + e.message());
+  }
+}
+
+// a run directory is out/<name>: a name that could leave it, or that no file system takes, is refused
+void check_name(const yaml::Document& doc, const std::string& name) {
+  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+  if (name.empty() || name.size() > 100 || !plain || name[0] == '.')
+    yaml::fail(doc, doc.root["name"], "name",
+               "'" + excerpt(name) + "' is not a run name: 1 to 100 letters, digits, '-', '_' or '.', not starting with '.'");
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -23,11 +55,21 @@ Scenario load_scenario(const std::string& path) {
   yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation"}, "");
   Scenario s;
   s.path = path;
-  s.name = yaml::text(doc, doc.root, "name", path);
-  s.world = load_world(yaml::resolve_path(doc, yaml::text(doc, doc.root, "world", "", true)));
-  s.robot = robot::load_robot(yaml::resolve_path(doc, yaml::text(doc, doc.root, "robot", "", true)));
-  const std::string sites_path = yaml::resolve_path(doc, yaml::text(doc, doc.root, "sites", "", true));
-  s.sites = planner::load_sites(sites_path);
+  s.inputs.push_back({"scenario", path, path, sha256_of_file(path)});
+  // the run's name: the file's stem unless it says otherwise
+  const std::string stem = std::filesystem::path(path).stem().string();
+  s.name = yaml::text(doc, doc.root, "name", stem);
+  check_name(doc, s.name);
+  s.world = load_named(doc, "world", &s, [](const std::string& p) { return load_world(p); });
+  s.robot = load_named(doc, "robot", &s, [](const std::string& p) { return robot::load_robot(p); });
+  s.inputs.push_back({"robot_urdf", s.robot.urdf_path, s.robot.urdf_path, sha256_of_file(s.robot.urdf_path)});
+  s.sites = load_named(doc, "sites", &s, [](const std::string& p) { return planner::load_sites(p); });
+  const std::string sites_path = s.inputs.back().resolved;
+  // a mission drills each place once: a repeated site is a mistake in the file
+  for (const auto& [first, again] : s.sites.duplicates)
+    throw InputError(sites_path, s.sites.line[again], "site " + std::to_string(again) + " repeats site " + std::to_string(first) +
+                                                          (s.sites.line[first] > 0 ? " (line " + std::to_string(s.sites.line[first]) + ")" : "") +
+                                                          ": a mission drills each place once");
   if (s.sites.geographic() && !s.world.origin)
     yaml::fail(doc, doc.root["sites"], "sites", "lat/lon sites need a world with an origin (" + s.world.path + " is planar)");
   for (int i = 0; i < s.sites.size(); ++i) {
@@ -40,6 +82,7 @@ Scenario load_scenario(const std::string& path) {
   // another layout of the world's generated obstacles: every field reseeded from this one number
   if (yaml::child(doc, doc.root, "world_seed", false).IsDefined()) {
     const auto world_seed = static_cast<std::uint64_t>(yaml::integer(doc, doc.root, "world_seed", 1, 0, 1L << 53));
+    s.world_seed = world_seed;
     for (std::size_t i = 0; i < s.world.fields.size(); ++i) s.world.fields[i].seed = world_seed * 1000003ULL + i;
   }
 

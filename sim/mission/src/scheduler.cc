@@ -55,17 +55,21 @@ void Scheduler::step() {
 }
 
 void Scheduler::drive_for(const robot::Twist& command, double seconds) {
+  const Phase before = state_.phase;
+  state_.phase = Phase::Recovering;
   state_.physics->command(command);
   const long n = std::lround(seconds / state_.physics->clock().step_s());
   for (long i = 0; i < n; ++i) {
     if (sense_due()) sense();
     step();
   }
+  state_.phase = before;
 }
 
 void Scheduler::stop() {
   PhysicsWorld& physics = *state_.physics;
   physics.command({});
+  state_.phase = Phase::Waiting;
   for (int i = 0; i < 500; ++i) {
     const BaseState b = physics.base_state();
     if (std::abs(b.v) < 0.02 && std::abs(b.omega) < 0.02 && physics.drive().applied().v == 0 && physics.drive().applied().omega == 0) break;
@@ -85,7 +89,9 @@ void Scheduler::record(EventData data) {
 
 void Scheduler::sample() {
   const BaseState b = state_.physics->base_state();
-  state_.trajectory.push_back({state_.now_s(), b.position.x(), b.position.y(), b.yaw, b.v});
+  const TrajectorySample t{state_.now_s(), b.position.x(), b.position.y(), b.yaw, b.v, state_.leg, state_.target_site, state_.phase};
+  if (!state_.trajectory.empty() && state_.trajectory.back().t == t.t) state_.trajectory.back() = t;
+  else state_.trajectory.push_back(t);
 }
 
 void Scheduler::tell_time() {

@@ -2,7 +2,14 @@
 
 namespace romie::sim {
 
-const char* to_string(SiteStatus s) { return s == SiteStatus::Drilled ? "drilled" : "skipped"; }
+const char* to_string(SiteStatus s) {
+  switch (s) {
+    case SiteStatus::Drilled: return "drilled";
+    case SiteStatus::Skipped: return "skipped";
+    case SiteStatus::NotReached: return "not_reached";
+  }
+  return "unknown";
+}
 
 std::string SkipReason::text() const {
   switch (cause) {
@@ -20,6 +27,7 @@ std::string EndReason::text() const {
     case EndCause::AllSitesDone: return "all_sites_done";
     case EndCause::TimeCap: return "time_cap";
     case EndCause::ReturnFailed: return "return_failed: " + (return_failure ? return_failure->text() : std::string());
+    case EndCause::Interrupted: return "interrupted";
   }
   return "unknown";
 }

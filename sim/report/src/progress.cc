@@ -4,15 +4,20 @@
 
 namespace romie::sim {
 
-ProgressLine::ProgressLine(std::string label, std::FILE* out) : label_(std::move(label)), out_(out), start_(WallClock::now()) {}
+ProgressLine::ProgressLine(std::string label, std::FILE* out, bool in_place)
+    : label_(std::move(label)), out_(out), in_place_(in_place), start_(WallClock::now()) {}
 
 void ProgressLine::on_time(const RunState& state) {
   const double wall = seconds_since(start_), sim = state.now_s();
+  const int total = static_cast<int>(state.scenario.sites_xy.size());
   const int done = state.counters.drilled + static_cast<int>(state.sites_skipped());
-  std::fprintf(out_, "\r%s: sites %d/%zu, simulated %.0f s, %.0fx real time   ", label_.c_str(), done, state.scenario.sites_xy.size(), sim,
-               wall > 0 ? sim / wall : 0.0);
+  // the wall time the remaining sites take at this run's pace so far
+  char left[48] = "";
+  if (done > 0) std::snprintf(left, sizeof left, ", about %.0f s left", wall / done * (total - done));
+  std::fprintf(out_, "%s%s: sites %d/%d, simulated %.0f s, %.0fx real time%s%s", in_place_ ? "\r" : "", label_.c_str(), done, total, sim,
+               wall > 0 ? sim / wall : 0.0, left, in_place_ ? "   " : "\n");
   std::fflush(out_);
-  wrote_ = true;
+  wrote_ = in_place_;
 }
 
 void ProgressLine::finish() {

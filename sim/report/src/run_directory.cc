@@ -1,40 +1,103 @@
 #include "sim/report/run_directory.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
-#include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "sim/mission/mission.h"
-#include "sim/report/route_geojson.h"
+#include "sim/report/map_geojson.h"
 
 namespace romie::sim {
 
-void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where) {
+namespace fs = std::filesystem;
+
+namespace {
+
+// a folder that holds what write_run writes (and nothing a user would miss)
+bool is_run_directory(const fs::path& dir) {
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(where, 0, "cannot create directory " + dir + ": " + ec.message());
-  const std::filesystem::path d(dir);
-  std::filesystem::remove(d / "metrics.json", ec);  // an old run's metrics must not describe this run's files
-  std::ostringstream events;
-  for (const Event& e : run.events) events << e.to_json().dump() << "\n";
-  write_file_atomically((d / "events.jsonl").string(), events.str(), where);
-  std::ostringstream traj;
-  traj << "t,x,y,yaw,v\n";
-  char line[160];
+  if (fs::is_empty(dir, ec)) return true;
+  return fs::exists(dir / "metrics.json", ec) || fs::exists(dir / "events.jsonl", ec);
+}
+
+void write(const fs::path& path, const std::string& text, const std::string& where) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.flush()) throw InputError(where, 0, "cannot write " + path.string());
+}
+
+}  // namespace
+
+std::string trajectory_csv(const Scenario& s, const RunRecord& run) {
+  const bool geo = s.world.origin.has_value(), ids = s.sites.has_ids();
+  std::ostringstream out;
+  out << "t_s,x_m,y_m,yaw_rad,v_mps" << (geo ? ",lat_deg,lon_deg" : "") << ",leg,site" << (ids ? ",site_id" : "") << ",phase\n";
+  char line[256];
   for (const TrajectorySample& t : run.trajectory) {
-    std::snprintf(line, sizeof line, "%.2f,%.4f,%.4f,%.5f,%.4f\n", t.t, t.x, t.y, t.yaw, t.v);
-    traj << line;
+    std::snprintf(line, sizeof line, "%.3f,%.3f,%.3f,%.4f,%.3f", t.t, t.x, t.y, t.yaw, t.v);
+    out << line;
+    if (geo) {
+      const Eigen::Vector2d ll = s.world.to_geodetic({t.x, t.y});
+      std::snprintf(line, sizeof line, ",%.7f,%.7f", ll.x(), ll.y());
+      out << line;
+    }
+    out << "," << t.leg << "," << t.site;
+    if (ids) out << "," << (t.site >= 0 ? s.sites.id[t.site] : "");
+    out << "," << to_string(t.phase) << "\n";
   }
-  write_file_atomically((d / "trajectory.csv").string(), traj.str(), where);
-  write_file_atomically((d / "route.geojson").string(), route_geojson(s, run).dump() + "\n", where);
-  write_file_atomically((d / "metrics.json").string(), run.metrics.to_json().dump(2) + "\n", where);
+  return out.str();
+}
+
+void check_run_directory(const std::string& dir, const std::string& where) {
+  std::error_code ec;
+  const fs::path d(dir);
+  if (fs::exists(d, ec) && !fs::is_directory(d, ec)) throw InputError(where, 0, dir + " exists and is not a directory");
+  if (fs::is_directory(d, ec) && !is_run_directory(d))
+    throw InputError(where, 0, dir + " holds other files and is not a run directory; name a new or empty folder");
+  const fs::path parent = d.has_parent_path() ? d.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(where, 0, "cannot create " + parent.string() + ": " + ec.message());
+  if (access(parent.c_str(), W_OK) != 0) throw InputError(where, 0, "cannot write in " + parent.string());
+}
+
+void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where) {
+  check_run_directory(dir, where);
+  const fs::path d = fs::path(dir).lexically_normal();
+  const std::string tag = "." + d.filename().string() + "." + std::to_string(getpid());
+  const fs::path partial = d.parent_path() / (tag + ".partial"), old = d.parent_path() / (tag + ".old");
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  fs::create_directory(partial, ec);
+  if (ec) throw InputError(where, 0, "cannot create " + partial.string() + ": " + ec.message());
+  try {
+    std::ostringstream events;
+    for (const Event& e : run.events) events << e.to_json(&s.sites).dump() << "\n";
+    write(partial / "events.jsonl", events.str(), where);
+    write(partial / "trajectory.csv", trajectory_csv(s, run), where);
+    write(partial / map_file_name(s.world, "route"), route_geojson(s, run).dump() + "\n", where);
+    write(partial / map_file_name(s.world, "obstacles"), obstacles_geojson(s.world, run.obstacles).dump() + "\n", where);
+    write(partial / "metrics.json", run.metrics.to_json().dump(2) + "\n", where);
+    // the earlier run steps aside, the new one takes its name, then the earlier one goes
+    if (fs::exists(d, ec)) fs::rename(d, old);
+    fs::rename(partial, d);
+    fs::remove_all(old, ec);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(partial, ec);
+    throw InputError(where, 0, "cannot write " + dir + ": " + e.code().message());
+  } catch (...) {
+    fs::remove_all(partial, ec);
+    throw;
+  }
 }
 
 RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const std::string& dir, const std::vector<RunObserver*>& observers,
-                           const std::string& where) {
-  RunRecord run = run_mission(scenario, seed, observers);
+                           const std::string& where, const std::atomic<bool>* interrupt) {
+  check_run_directory(dir, where);
+  RunRecord run = run_mission(scenario, seed, observers, interrupt);
   write_run(dir, scenario, run, where);
   return run;
 }
