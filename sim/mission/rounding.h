@@ -7,12 +7,14 @@
 
 namespace romie::sim {
 
-inline double rounded(double v, double step) {
-  const double r = std::round(v / step) * step;
+// v to the nearest 1/per: dividing by a whole number gives the double nearest the decimal, so it
+// prints as one (94.329, not 94.32900000000001)
+inline double rounded(double v, double per) {
+  const double r = std::round(v * per) / per;
   return r == 0 ? 0.0 : r;  // no -0.0
 }
-inline double to_mm(double metres) { return rounded(metres, 1e-3); }
-inline double to_ms(double seconds) { return rounded(seconds, 1e-3); }
-inline double to_1e7_deg(double degrees) { return rounded(degrees, 1e-7); }
+inline double to_mm(double metres) { return rounded(metres, 1e3); }
+inline double to_ms(double seconds) { return rounded(seconds, 1e3); }
+inline double to_1e7_deg(double degrees) { return rounded(degrees, 1e7); }
 
 }  // namespace romie::sim

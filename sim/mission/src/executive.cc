@@ -146,7 +146,6 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
     s.queue.erase(s.queue.begin());
     s.target_site = site;
     const LegResult leg = drive_leg(s, scheduler, scenario.sites_xy[site], v_max);
-    s.target_site = -1;
     if (leg.end == LegResult::End::TimeCap || leg.end == LegResult::End::Interrupted) {
       end.cause = leg.end == LegResult::End::TimeCap ? EndCause::TimeCap : EndCause::Interrupted;
       cut_leg_site = site;
@@ -154,6 +153,7 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
     }
     if (leg.end == LegResult::End::Reached) drill(s, scheduler, site);
     else skip(s, scheduler, site, *leg.reason);
+    s.target_site = -1;
   }
   if (end.cause == EndCause::AllSitesDone && m.returns_to_start()) {
     scheduler.record(ReturnStartEvent{});

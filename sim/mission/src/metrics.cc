@@ -69,7 +69,7 @@ nlohmann::json Metrics::to_json() const {
       {"driving_time_s", to_ms(driving_time_s)},
       {"obstacles", obstacles},
       {"wall_time_s", to_ms(wall_time_s)},
-      {"real_time_factor", rounded(real_time_factor(), 0.1)},
+      {"real_time_factor", rounded(real_time_factor(), 10)},
       {"wall_time_breakdown_s",
        {{"physics", to_ms(w.physics)}, {"lidar", to_ms(w.lidar)}, {"mapping", to_ms(w.mapping)}, {"local_planning", to_ms(w.local_planning)},
         {"control", to_ms(w.control)}, {"route_planning", to_ms(w.route_planning)}}},

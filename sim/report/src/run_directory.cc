@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "sim/mission/mission.h"
+#include "sim/mission/rounding.h"
 #include "sim/report/map_geojson.h"
 
 namespace romie::sim {
@@ -38,11 +39,12 @@ std::string trajectory_csv(const Scenario& s, const RunRecord& run) {
   out << "t_s,x_m,y_m,yaw_rad,v_mps" << (geo ? ",lat_deg,lon_deg" : "") << ",leg,site" << (ids ? ",site_id" : "") << ",phase\n";
   char line[256];
   for (const TrajectorySample& t : run.trajectory) {
-    std::snprintf(line, sizeof line, "%.3f,%.3f,%.3f,%.4f,%.3f", t.t, t.x, t.y, t.yaw, t.v);
+    // rounded first, so a value a hair below zero is written 0.000, not -0.000
+    std::snprintf(line, sizeof line, "%.3f,%.3f,%.3f,%.4f,%.3f", to_ms(t.t), to_mm(t.x), to_mm(t.y), rounded(t.yaw, 1e4), to_mm(t.v));
     out << line;
     if (geo) {
       const Eigen::Vector2d ll = s.world.to_geodetic({t.x, t.y});
-      std::snprintf(line, sizeof line, ",%.7f,%.7f", ll.x(), ll.y());
+      std::snprintf(line, sizeof line, ",%.7f,%.7f", to_1e7_deg(ll.x()), to_1e7_deg(ll.y()));
       out << line;
     }
     out << "," << t.leg << "," << t.site;
