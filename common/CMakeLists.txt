@@ -10,6 +10,7 @@ add_custom_target(romie_version_source
 add_library(romie_common
   src/atomic_file.cc
   src/file_digest.cc
+  src/text_file.cc
   src/yaml_reader.cc
   ${ROMIE_VERSION_SOURCE}
 )

@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_executable(romie_tests
+  common/common_test.cc
   planner/array_tour_test.cc
   planner/two_level_tour_test.cc
   planner/edge_assembly_test.cc

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/text_file.h"
 
 namespace romie {
 
@@ -22,10 +23,7 @@ std::string sha256_of(const std::string& bytes) {
 }
 
 std::string sha256_of_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return sha256_of(bytes);
+  return sha256_of(read_text_file(path));
 }
 
 }  // namespace romie

@@ -4,15 +4,46 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+
+#include "common/text_file.h"
 
 namespace romie::yaml {
 
+namespace {
+
+// yaml-cpp keeps the first of two equal keys and says nothing; a second value someone wrote
+// must not be silently ignored. Walks the tree with an explicit stack (no recursion on depth)
+void reject_repeated_keys(const std::string& path, const YAML::Node& root) {
+  std::vector<YAML::Node> stack = {root};
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    if (node.IsMap()) {
+      std::map<std::string, int> seen;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar()) {
+          const auto [at, fresh] = seen.emplace(it->first.Scalar(), line_of(it->first));
+          if (!fresh)
+            throw InputError(path, line_of(it->first),
+                             excerpt(it->first.Scalar()) + ": repeats the key of line " + std::to_string(at->second) + " (one value per key)");
+        }
+        stack.push_back(it->second);
+      }
+    } else if (node.IsSequence()) {
+      for (auto it = node.begin(); it != node.end(); ++it) stack.push_back(*it);
+    }
+  }
+}
+
+}  // namespace
+
 Document load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open file");
+  const std::string text = read_text_file(path);
   try {
-    YAML::Node root = YAML::Load(in);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(path, root.IsDefined() ? line_of(root) : 0, "expected a map of keys at the top");
+    reject_repeated_keys(path, root);
     return {path, root};
   } catch (const YAML::Exception& e) {
     throw InputError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax: " + e.msg);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/text_file.h"
 
 namespace romie::planner {
 namespace {
@@ -234,11 +235,7 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
 }
 
 SiteSet load_sites(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_text_file(path);
   const std::string ext = lower(path.substr(path.find_last_of('.') == std::string::npos ? path.size()
                                                                                          : path.find_last_of('.')));
   const size_t first = text.find_first_not_of(" \t\r\n");

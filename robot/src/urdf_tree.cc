@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/input_error.h"
+#include "common/text_file.h"
 
 namespace romie::robot::detail {
 
@@ -197,11 +198,7 @@ void index_lines(const std::string& path, const std::string& xml, UrdfTree* tree
 }  // namespace
 
 UrdfTree load_urdf_tree(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw InputError(urdf_path, 0, "cannot open URDF file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string xml = buffer.str();
+  const std::string xml = read_text_file(urdf_path);
   UrdfTree tree;
   index_lines(urdf_path, xml, &tree);
   urdf::ModelInterfaceSharedPtr model;

@@ -1,0 +1,14 @@
+// A whole input file read as text, or an InputError naming it: the file is missing or
+// unreadable, it is a folder, or it is larger than any input of ours should be.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace romie {
+
+constexpr std::size_t kMaxInputBytes = 256u << 20;  // 256 MiB: no site set, world, scenario or URDF comes near
+
+std::string read_text_file(const std::string& path);
+
+}  // namespace romie
