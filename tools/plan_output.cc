@@ -13,7 +13,12 @@
 namespace romie::tools {
 namespace {
 
-double round_to(double v, double step) { return std::round(v / step) * step; }
+// v to the nearest step (a power of ten below 1): dividing by the whole number 1/step gives the
+// double nearest the decimal, which prints as one (0.000119, not 0.00011899999999999999)
+double round_to(double v, double step) {
+  const double per = std::round(1 / step);
+  return std::round(v * per) / per;
+}
 
 std::string extension(const std::string& path) {
   const auto dot = path.find_last_of('.');

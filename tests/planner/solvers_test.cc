@@ -1,4 +1,5 @@
 // Behaviour of every registered solver, checked against Held-Karp (EXACT) on small instances.
+#include <set>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -683,6 +684,59 @@ TEST(DefaultSolver, StopsOnceProvenWithinTheGapTolerance) {
   EXPECT_FALSE(c.proven_optimal);
   EXPECT_LE(c.length, *c.lower_bound * (1 + 1e-4));
   EXPECT_LT(c.iterations, default_kicks(Problem(sites, r.spec)) / 10);
+}
+
+}  // namespace
+}  // namespace romie::planner
+
+namespace romie::planner {
+namespace {
+
+// a path of two sites leaves SAVINGS nothing to merge (it threw an internal error)
+TEST(Savings, APathOfTwoSites) {
+  SiteSet two;
+  two.kind = CoordinateKind::Planar;
+  two.a = {0, 5}, two.b = {0, 5}, two.line = {2, 3};
+  PlanRequest r = request("SAVINGS", Objective::Path, 0, 1);
+  r.spec.metric = Metric::Planar;
+  const PlanResult p = plan(two, r);
+  EXPECT_EQ(p.order, (std::vector<int>{0, 1}));
+}
+
+// repeated sites are solved once per place and put back beside their first: the start stays
+// first, a path's end last, every site once, and a set all at one place is trivially optimal
+TEST(Plan, RepeatedSitesAreVisitedBesideTheirFirstByEverySolver) {
+  SiteSet s;
+  s.kind = CoordinateKind::Planar;
+  const std::vector<std::pair<double, double>> places = {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {5, 5}};
+  for (int k = 0; k < 30; ++k) s.a.push_back(places[k % 5].first), s.b.push_back(places[k % 5].second), s.line.push_back(k + 2);
+  for (int k = 5; k < 30; ++k) s.duplicates.emplace_back(k % 5, k);
+  for (const char* solver : {"", "SAVINGS", "PATH_CHEAPEST_ARC", "CHRISTOFIDES", "GUIDED_LOCAL_SEARCH", "Q_LEARNING", "EXACT"}) {
+    PlanRequest r = request(solver, Objective::Path, 7, 12);  // 7 and 12 are both at the place of 2
+    r.spec.metric = Metric::Planar;
+    r.options.effort = 200;
+    const PlanResult p = plan(s, r);
+    ASSERT_EQ(p.order.size(), 30u) << solver;
+    EXPECT_EQ(std::set<int>(p.order.begin(), p.order.end()).size(), 30u) << solver;
+    EXPECT_EQ(p.order.front(), 7) << solver;
+    EXPECT_EQ(p.order.back(), 12) << solver;
+    EXPECT_EQ(p.n, 30);
+    // from the place of 2 round the square's other corners and its centre, back to it
+    if (std::string(solver).empty() || std::string(solver) == "EXACT") {
+      EXPECT_NEAR(p.length, 30 + 10 * std::sqrt(2.0), 1e-9) << solver;
+    }
+  }
+  SiteSet one_place;
+  one_place.kind = CoordinateKind::Planar;
+  for (int k = 0; k < 2000; ++k) one_place.a.push_back(5), one_place.b.push_back(5), one_place.line.push_back(k + 2);
+  for (int k = 1; k < 2000; ++k) one_place.duplicates.emplace_back(0, k);
+  PlanRequest r = request("SAVINGS", Objective::Closed, 4);
+  r.spec.metric = Metric::Planar;
+  const PlanResult p = plan(one_place, r);
+  EXPECT_EQ(p.order.size(), 2000u);
+  EXPECT_EQ(p.order.front(), 4);
+  EXPECT_EQ(p.length, 0);
+  EXPECT_EQ(p.status, SolveStatus::Optimal);
 }
 
 }  // namespace

@@ -76,7 +76,8 @@ std::vector<int> savings(const Problem& problem, SolveContext& context) {
     if (degree(v) < 2 && (ends.closed || is_head[v])) { first = v; break; }
   if (inner.size() == 1) first = inner[0];
   std::vector<int> route{ends.start};
-  for (int v : walk_links(nb, first)) route.push_back(v);
+  if (first >= 0)  // none when every site is the start or the end (a path of two sites)
+    for (int v : walk_links(nb, first)) route.push_back(v);
   route.push_back(ends.terminal);
   return tour_from_route(problem, ends, route);
 }

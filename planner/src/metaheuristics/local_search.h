@@ -4,6 +4,8 @@
 // edge-cost functor, so guided local search can search on penalised costs.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -77,6 +79,11 @@ class Descent {
   }
   template <class Cost>
   long run(ArrayTour& tour, Cost&& cost) {
+    // a move must gain more than the rounding of its four or six costs: with sites 1e8 m out an
+    // absolute 1e-9 let a move and its reverse both look improving, and the descent never ended
+    double scale = 0;
+    for (int k = 0; k < tour.size(); ++k) scale += std::abs(cost(tour.at(k), tour.next(tour.at(k))));
+    const double gain = std::max(1e-9, 1e-12 * scale);
     long moves = 0;
     for (size_t head = 0; head < queue_.size(); ++head) {
       const int v = queue_[head];
@@ -84,7 +91,7 @@ class Descent {
       bool improved = false;
       for_each_move(tour, candidates_, v, [&](const Move& m) {
         if (improved) return;
-        if (move_delta(problem_, tour, m, cost) < -1e-9) {
+        if (move_delta(problem_, tour, m, cost) < -gain) {
           const MoveEdges e = move_edges(tour, m);
           apply_move(tour, m);
           for (int k = 0; k < e.count; ++k) activate(e.removed[k][0]), activate(e.removed[k][1]);
