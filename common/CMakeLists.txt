@@ -17,4 +17,4 @@ add_library(romie_common
 add_dependencies(romie_common romie_version_source)
 add_library(romie::common ALIAS romie_common)
 target_include_directories(romie_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(romie_common PUBLIC yaml-cpp PRIVATE OpenSSL::Crypto)
+target_link_libraries(romie_common PUBLIC yaml-cpp PRIVATE OpenSSL::Crypto nlohmann_json::nlohmann_json)

@@ -11,4 +11,7 @@ constexpr std::size_t kMaxInputBytes = 256u << 20;  // 256 MiB: no site set, wor
 
 std::string read_text_file(const std::string& path);
 
+// whether `text` is valid UTF-8 (nlohmann's check: what a JSON record could not carry)
+bool is_valid_utf8(const std::string& text);
+
 }  // namespace romie

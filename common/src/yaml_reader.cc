@@ -78,9 +78,9 @@ double as_number(const Document& doc, const YAML::Node& node, const std::string&
   try {
     v = node.as<double>();
   } catch (const YAML::Exception&) {
-    fail(doc, node, key, "expected a number, got '" + node.Scalar() + "'");
+    fail(doc, node, key, "expected a number, got '" + excerpt(node.Scalar()) + "'");
   }
-  if (!std::isfinite(v)) fail(doc, node, key, "must be a finite number, got '" + node.Scalar() + "'");
+  if (!std::isfinite(v)) fail(doc, node, key, "must be a finite number, got '" + excerpt(node.Scalar()) + "'");
   return v;
 }
 
@@ -105,7 +105,7 @@ double number(const Document& doc, const YAML::Node& map, const std::string& key
   const YAML::Node node = child(doc, map, key, required);
   if (!node.IsDefined()) return fallback;
   const double v = as_number(doc, node, key);
-  if (v < lo || v > hi) fail(doc, node, key, "must be in " + range_text(lo, hi) + ", got " + node.Scalar());
+  if (v < lo || v > hi) fail(doc, node, key, "must be in " + range_text(lo, hi) + ", got " + excerpt(node.Scalar()));
   return v;
 }
 
@@ -114,9 +114,9 @@ long integer(const Document& doc, const YAML::Node& map, const std::string& key,
   const YAML::Node node = child(doc, map, key, required);
   if (!node.IsDefined()) return fallback;
   const double v = as_number(doc, node, key);
-  if (v != std::floor(v)) fail(doc, node, key, "expected a whole number, got " + node.Scalar());
+  if (v != std::floor(v)) fail(doc, node, key, "expected a whole number, got " + excerpt(node.Scalar()));
   if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-    fail(doc, node, key, "must be in " + range_text(static_cast<double>(lo), static_cast<double>(hi)) + ", got " + node.Scalar());
+    fail(doc, node, key, "must be in " + range_text(static_cast<double>(lo), static_cast<double>(hi)) + ", got " + excerpt(node.Scalar()));
   return static_cast<long>(v);
 }
 
@@ -135,6 +135,7 @@ std::string text(const Document& doc, const YAML::Node& map, const std::string& 
   const YAML::Node node = child(doc, map, key, required);
   if (!node.IsDefined()) return fallback;
   if (!node.IsScalar() || node.Scalar().empty()) fail(doc, node, key, "expected a non-empty text");
+  if (!is_valid_utf8(node.Scalar())) fail(doc, node, key, "is not valid UTF-8");
   return node.Scalar();
 }
 
@@ -156,6 +157,7 @@ std::vector<std::string> texts(const Document& doc, const YAML::Node& map, const
   std::vector<std::string> out;
   for (const YAML::Node& item : node) {
     if (!item.IsScalar() || item.Scalar().empty()) fail(doc, item, key, "expected a name");
+    if (!is_valid_utf8(item.Scalar())) fail(doc, item, key, "is not valid UTF-8");
     out.push_back(item.Scalar());
   }
   return out;
@@ -169,7 +171,7 @@ void reject_unknown_keys(const Document& doc, const YAML::Node& map, const std::
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      fail(doc, kv.first, (where.empty() ? "" : where + ".") + key, "unknown key (known: " + list + ")");
+      fail(doc, kv.first, (where.empty() ? "" : where + ".") + excerpt(key), "unknown key (known: " + list + ")");
     }
   }
 }

@@ -77,11 +77,7 @@ void check_geographic(double lat, double lon, const std::string& file, int line,
 // a site's id or name must be text a JSON record can carry (nlohmann refuses invalid UTF-8 when
 // it writes)
 void check_text(const std::string& text, const std::string& file, int line, const std::string& field) {
-  try {
-    (void)nlohmann::json(text).dump();
-  } catch (const nlohmann::json::type_error&) {
-    throw InputError(file, line, field + " is not valid UTF-8");
-  }
+  if (!is_valid_utf8(text)) throw InputError(file, line, field + " is not valid UTF-8");
 }
 
 // records duplicates (same coordinates), checks the minimum count and that ids are unique

@@ -1,9 +1,11 @@
 #include "urdf_tree.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -14,6 +16,10 @@
 namespace romie::robot::detail {
 
 namespace {
+
+constexpr int kMaxXmlDepth = 64;    // ROMIE's URDF nests 4 deep; tinyxml recurses on depth
+constexpr int kMaxElements = 512;   // links and joints together (ROMIE has 13); the builders recurse on chains
+constexpr double kMaxOffsetM = 50;  // any origin or size of a robot part: beyond this it is not a field robot
 
 // urdfdom reports why a URDF is invalid through console_bridge; keep its first error for our message
 class CaptureErrors final : public console_bridge::OutputHandler {
@@ -106,12 +112,18 @@ class Builder {
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       if (!I.allFinite()) fail_link(link.name, "inertia must be finite");
+      check_inertia(link.name, in.mass, I);
+      check_offset(link.name, "inertial origin", in.origin);
       const Eigen::Isometry3d frame = in_body * to_isometry(in.origin);
       mass->parts.push_back({in.mass, frame.translation(), frame.linear() * I * frame.linear().transpose()});
     }
     for (const urdf::CollisionSharedPtr& c : link.collision_array) add_collision(link.name, *c, index, in_body);
     for (const urdf::JointSharedPtr& j : link.child_joints) {
       const urdf::LinkSharedPtr child = find_child(link, *j);
+      const urdf::Vector3& o = j->parent_to_joint_origin_transform.position;
+      if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.z) || std::abs(o.x) > kMaxOffsetM || std::abs(o.y) > kMaxOffsetM ||
+          std::abs(o.z) > kMaxOffsetM)
+        fail_joint(*j, "origin must be finite and within " + std::to_string(static_cast<int>(kMaxOffsetM)) + " m of its parent");
       const Eigen::Isometry3d origin = in_body * to_isometry(j->parent_to_joint_origin_transform);
       switch (j->type) {
         case urdf::Joint::FIXED:
@@ -139,6 +151,7 @@ class Builder {
     if (!c.geometry) fail_link(link, "<collision> without <geometry>");
     CollisionPrimitive p;
     p.link = link;
+    check_offset(link, "collision origin", c.origin);
     p.origin = in_body * to_isometry(c.origin);
     switch (c.geometry->type) {
       case urdf::Geometry::BOX: {
@@ -164,7 +177,27 @@ class Builder {
     }
     if (!p.size.allFinite() || !(p.size.x() > 0) || (p.kind == CollisionPrimitive::Kind::Box && !(p.size.minCoeff() > 0)))
       fail_link(link, "collision geometry sizes must be > 0");
+    if (p.size.maxCoeff() > kMaxOffsetM) fail_link(link, "collision geometry over " + std::to_string(static_cast<int>(kMaxOffsetM)) + " m is not a robot part");
     tree_->bodies[index].shapes.push_back(p);
+  }
+
+  // a link's mass and inertia must be a physical body's: finite positive mass (or none at all),
+  // a positive definite inertia whose principal moments obey the triangle inequality (each at
+  // most the sum of the other two); Bullet integrates anything else into NaN
+  void check_inertia(const std::string& link, double mass, const Eigen::Matrix3d& I) const {
+    if (mass > 1e5) fail_link(link, "inertial mass over 100 t is not a field robot's");
+    if (mass == 0 && I.isZero()) return;
+    if (!(mass > 0)) fail_link(link, "an inertia needs a mass > 0");
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+    if (!(p.minCoeff() > 0)) fail_link(link, "inertia must be positive definite (every principal moment > 0)");
+    if (p(2) > (p(0) + p(1)) * (1 + 1e-6)) fail_link(link, "inertia breaks the triangle inequality: no body has principal moments like these");
+  }
+  void check_offset(const std::string& link, const char* what, const urdf::Pose& pose) const {
+    const urdf::Vector3& o = pose.position;
+    if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.z) || std::abs(o.x) > kMaxOffsetM || std::abs(o.y) > kMaxOffsetM ||
+        std::abs(o.z) > kMaxOffsetM)
+      fail_link(link, std::string(what) + " must be finite and within " + std::to_string(static_cast<int>(kMaxOffsetM)) + " m of the link");
   }
 
   [[noreturn]] void fail_link(const std::string& name, const std::string& message) const {
@@ -180,8 +213,34 @@ class Builder {
   UrdfTree* tree_;
 };
 
+// the 1-based line where elements first nest deeper than `cap`, counted before any parser
+// recurses into them (comments, CDATA, declarations and processing instructions skipped); 0 if
+// they never do
+int line_nesting_past(const std::string& xml, int cap) {
+  int depth = 0;
+  for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1)) {
+    auto skip_to = [&](const char* end) {
+      const std::size_t e = xml.find(end, i);
+      i = e == std::string::npos ? xml.size() : e;
+    };
+    if (xml.compare(i, 4, "<!--") == 0) skip_to("-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_to("]]>");
+    else if (xml.compare(i, 2, "<?") == 0 || xml.compare(i, 2, "<!") == 0) skip_to(">");
+    else if (xml.compare(i, 2, "</") == 0) depth = std::max(0, depth - 1);
+    else {
+      const std::size_t e = xml.find('>', i);
+      if (e == std::string::npos) break;
+      if (xml[e - 1] != '/' && ++depth > cap) return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(i), '\n'));
+      i = e;
+    }
+  }
+  return 0;
+}
+
 // the source lines of <link> and <joint> elements; throws on malformed XML
 void index_lines(const std::string& path, const std::string& xml, UrdfTree* tree) {
+  if (const int line = line_nesting_past(xml, kMaxXmlDepth))
+    throw InputError(path, line, "elements nest deeper than " + std::to_string(kMaxXmlDepth) + " levels; a URDF needs 4");
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
@@ -190,9 +249,29 @@ void index_lines(const std::string& path, const std::string& xml, UrdfTree* tree
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const char* name = e->Attribute("name");
     if (!name) continue;
+    if (!is_valid_utf8(name)) throw InputError(path, e->Row(), std::string("<") + e->Value() + "> name is not valid UTF-8");
+    if (tree->link_line.size() + tree->joint_line.size() >= kMaxElements)
+      throw InputError(path, e->Row(), "more than " + std::to_string(kMaxElements) + " links and joints; this is not one field robot");
     if (std::string(e->Value()) == "link") tree->link_line[name] = e->Row();
     if (std::string(e->Value()) == "joint") tree->joint_line[name] = e->Row();
   }
+}
+
+// urdfdom's messages name the element at fault ("link 'x' is not unique", "Joint [j] is of type
+// PRISMATIC without limits", "Two root links found: [a] and [b]") but give no line: the line of
+// the last element it names, joints first (a joint's message may name its links too)
+int line_named_in(const UrdfTree& tree, const std::string& message) {
+  for (const auto* lines : {&tree.joint_line, &tree.link_line}) {
+    int line = 0;
+    std::size_t at = 0;
+    for (const auto& [name, row] : *lines)
+      for (const std::string& quoted : {"'" + name + "'", "[" + name + "]"}) {
+        const std::size_t p = message.rfind(quoted);
+        if (p != std::string::npos && (line == 0 || p >= at)) line = row, at = p;
+      }
+    if (line > 0) return line;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -205,7 +284,10 @@ UrdfTree load_urdf_tree(const std::string& urdf_path) {
   {
     CaptureErrors errors;
     model = urdf::parseURDF(xml);
-    if (!model) throw InputError(urdf_path, 0, "invalid URDF: " + (errors.first().empty() ? "urdfdom rejected it" : errors.first()));
+    if (!model) {
+      const std::string why = errors.first().empty() ? "urdfdom rejected it" : errors.first();
+      throw InputError(urdf_path, line_named_in(tree, why), "invalid URDF: " + why);
+    }
   }
   tree.robot_name = model->getName();
   Builder(urdf_path, &tree).add_body(*model->getRoot(), -1, nullptr, Eigen::Isometry3d::Identity());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -193,9 +194,93 @@ TEST(RobotDescriptionFiles, MissingFilesAreNamed) {
   try {
     load_robot(params);
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), dir.path("missing.urdf"));
+  } catch (const InputError& e) {  // the parameter file's line that names it, and the name as written
+    EXPECT_EQ(e.where(), params);
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.message(), "urdf: missing.urdf: cannot open file");
   }
+}
+
+}  // namespace
+}  // namespace romie::robot
+
+namespace romie::robot {
+namespace {
+
+// the classes of bad robots a mutation fuzzer found, each refused at load with its file and line
+class BadUrdf : public ::testing::Test {
+ protected:
+  // romie.urdf edited by `edit`, with romie.yaml beside it
+  std::string robot_with(const std::function<std::string(std::string)>& edit) {
+    const std::string urdf = edit(testing::read_file(ROMIE_SOURCE_DIR "/robot/romie.urdf"));
+    std::string params = testing::read_file(ROMIE_SOURCE_DIR "/robot/romie.yaml");
+    dir_.write("romie.urdf", urdf);
+    return dir_.write("romie.yaml", params);
+  }
+  // the error load_robot throws for it
+  InputError error_of(const std::function<std::string(std::string)>& edit) {
+    const std::string params = robot_with(edit);
+    try {
+      load_robot(params);
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "it loaded";
+    return InputError("", 0, "");
+  }
+  std::string urdf() const { return dir_.path("romie.urdf"); }
+  testing::TempDir dir_;
+};
+
+std::string before_end(std::string urdf, const std::string& text) { return urdf.replace(urdf.rfind("</robot>"), 8, text + "</robot>"); }
+
+TEST_F(BadUrdf, DeepNestingIsRefusedBeforeAnyParserRecursesIntoIt) {
+  const InputError e = error_of([](std::string u) {
+    std::string deep;
+    for (int i = 0; i < 50000; ++i) deep += "<a>\n";
+    return before_end(u, deep);
+  });
+  EXPECT_EQ(e.where(), urdf());
+  EXPECT_NE(e.message().find("nest deeper than 64"), std::string::npos) << e.what();
+  EXPECT_GT(e.line(), 200);
+}
+
+TEST_F(BadUrdf, AChainOfThousandsOfLinksIsRefused) {
+  const InputError e = error_of([](std::string u) {
+    std::string chain;
+    for (int i = 0; i < 10000; ++i)
+      chain += "<link name=\"c" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"" +
+               (i == 0 ? std::string("base_link") : "c" + std::to_string(i - 1)) + "\"/><child link=\"c" + std::to_string(i) + "\"/></joint>\n";
+    return before_end(u, chain);
+  });
+  EXPECT_EQ(e.where(), urdf());
+  EXPECT_NE(e.message().find("more than 512 links and joints"), std::string::npos) << e.what();
+}
+
+TEST_F(BadUrdf, ImpossibleInertiasAndFarOffsetsAreRefusedWithTheirLink) {
+  const InputError tri = error_of([&](std::string u) {
+    const std::size_t at = u.find("ixx=\"");
+    return u.replace(at, u.find('"', at + 5) - at + 1, "ixx=\"1e20\"");
+  });
+  EXPECT_NE(tri.message().find("triangle inequality"), std::string::npos) << tri.what();
+  EXPECT_GT(tri.line(), 0);
+  const InputError far = error_of([&](std::string u) {
+    const std::size_t j = u.find("<joint");
+    const std::size_t at = u.find("xyz=\"", j);
+    return u.replace(at, u.find('"', at + 5) - at + 1, "xyz=\"1e308 0 0\"");
+  });
+  EXPECT_NE(far.message().find("within 50 m"), std::string::npos) << far.what();
+  EXPECT_NE(far.message().find("joint '"), std::string::npos) << far.what();
+  EXPECT_GT(far.line(), 0);
+}
+
+TEST_F(BadUrdf, UrdfdomsOwnRefusalsGetTheLineOfTheElementTheyName) {
+  const InputError dup = error_of([](std::string u) { return before_end(u, "<link name=\"base_link\"/>\n"); });
+  EXPECT_NE(dup.message().find("not unique"), std::string::npos) << dup.what();
+  EXPECT_GT(dup.line(), 200);  // the second base_link, at the end
+  const InputError roots = error_of([](std::string u) { return before_end(u, "<link name=\"floating\"/>\n"); });
+  EXPECT_NE(roots.message().find("root"), std::string::npos) << roots.what();
+  EXPECT_GT(roots.line(), 0);
 }
 
 }  // namespace
