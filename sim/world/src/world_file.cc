@@ -12,6 +12,9 @@ namespace romie::sim {
 
 namespace {
 
+constexpr long kMaxObstacles = 1000000;  // in one world, explicit and generated together
+
+
 constexpr double kDeg = M_PI / 180.0;
 
 // a point given as `xy: [x, y]` (local metres) or `at: {lat, lon}`
@@ -101,17 +104,19 @@ ObstacleField read_field(const yaml::Document& doc, const WorldDescription& w, c
     f.area_min = {lo[0], lo[1]};
     f.area_max = {hi[0], hi[1]};
     if (!(f.area_min.array() < f.area_max.array()).all()) yaml::fail(doc, area, where + ".area", "min_xy must be below max_xy");
+    if (!w.inside_ground(f.area_min) || !w.inside_ground(f.area_max)) yaml::fail(doc, area, where + ".area", "must lie within the ground");
   }
   const bool has_count = yaml::child(doc, node, "count", false).IsDefined();
   const bool has_density = yaml::child(doc, node, "density_per_ha", false).IsDefined();
   if (has_count == has_density) yaml::fail(doc, node, where, "give exactly one of count or density_per_ha");
   if (has_count) {
-    f.count = yaml::integer(doc, node, "count", 0, 0, 1000000);
+    f.count = yaml::integer(doc, node, "count", 0, 0, kMaxObstacles);
   } else {
     const double density = yaml::number(doc, node, "density_per_ha", 0, 0, 1e4);
     const Eigen::Vector2d extent = f.area_max - f.area_min;
-    f.count = std::lround(density * extent.x() * extent.y() / 1e4);
-    if (f.count > 1000000) yaml::fail(doc, node["density_per_ha"], where + ".density_per_ha", "more than 1000000 obstacles");
+    const double count = density * extent.x() * extent.y() / 1e4;  // in double: a long would overflow first
+    if (!(count <= kMaxObstacles)) yaml::fail(doc, node["density_per_ha"], where + ".density_per_ha", "more than 1000000 obstacles");
+    f.count = std::lround(count);
   }
   if (f.around_sites_m > 0 && f.around_sites_m <= f.keep_out_m)
     yaml::fail(doc, node["around_sites_m"], where + ".around_sites_m", "must exceed keep_out_m (obstacles go between the two)");
@@ -146,7 +151,14 @@ WorldDescription load_world(const std::string& path) {
   }
   const YAML::Node sites = yaml::child(doc, doc.root, "sites", false);
   if (sites.IsDefined()) {
-    const planner::SiteSet s = planner::load_sites(yaml::resolve_path(doc, yaml::text(doc, doc.root, "sites", "")));
+    const std::string given = yaml::text(doc, doc.root, "sites", "");
+    planner::SiteSet s;
+    try {
+      s = planner::load_sites(yaml::resolve_path(doc, given));
+    } catch (const InputError& e) {  // the file as a whole: say the world named it
+      if (e.line() > 0 || e.where() != yaml::resolve_path(doc, given)) throw;
+      yaml::fail(doc, sites, "sites", given + ": " + e.message());
+    }
     if (s.geographic() && !w.origin) yaml::fail(doc, sites, "sites", "lat/lon sites need the world's `origin`");
     for (int i = 0; i < s.size(); ++i) w.keep_out.push_back(s.geographic() ? w.to_local(s.a[i], s.b[i]) : Eigen::Vector2d(s.a[i], s.b[i]));
   }
@@ -164,7 +176,13 @@ WorldDescription load_world(const std::string& path) {
   const YAML::Node generate = yaml::child(doc, doc.root, "generate", false);
   if (generate.IsDefined()) {
     if (!generate.IsSequence()) yaml::fail(doc, generate, "generate", "expected a list");
-    for (std::size_t i = 0; i < generate.size(); ++i) w.fields.push_back(read_field(doc, w, generate[i], i));
+    long total = static_cast<long>(w.obstacles.size());
+    for (std::size_t i = 0; i < generate.size(); ++i) {
+      w.fields.push_back(read_field(doc, w, generate[i], i));
+      // the cap is on the whole world: a thousand fields of a million each would exhaust memory
+      if ((total += w.fields.back().count) > kMaxObstacles)
+        yaml::fail(doc, generate[i], "generate[" + std::to_string(i) + "]", "the world would hold more than 1000000 obstacles");
+    }
   }
   for (const Obstacle& o : w.obstacles)
     if (!w.inside_ground(o.centre.head<2>())) throw InputError(path, o.line, "obstacle '" + o.name + "' is outside the ground");

@@ -134,6 +134,12 @@ TEST(WorldFile, BadFilesNameTheLineAndKey) {
       {"name: x\nground: {size_m: [10, 10]}\ngenerate:\n  - {count: 50, size: [0.5, 0.5], keep_out_m: 20}\n", "placed only 0 of 50", 4},
       {"name: x\norigin: {lat: 95, lon: 0}\n", "lat: must be in [-90, 90]", 2},
       {"name: [unclosed\n", "YAML syntax", 2},
+      // sizes capped for the whole world, arithmetic checked before it can overflow
+      {"name: x\ngenerate:\n  - {count: 600000}\n  - {count: 600000}\n", "more than 1000000 obstacles", 4},
+      {"name: x\nground: {size_m: [100000, 100000]}\ngenerate:\n  - {density_per_ha: 10000}\n", "more than 1000000 obstacles", 4},
+      {"name: x\ngenerate:\n  - {count: 3, area: {min_xy: [-1e200, 0], max_xy: [1e200, 10]}}\n", "within the ground", 3},
+      {"name: x\nname: y\n", "repeats the key of line 1", 2},
+      {"name: x\nsites: nowhere.csv\n", "sites: nowhere.csv: cannot open file", 2},
   };
   for (const Case& c : cases) {
     const InputError e = world_error(c.text);
