@@ -9,7 +9,7 @@ add_library(romie_sim_world
 )
 add_library(romie::sim_world ALIAS romie_sim_world)
 target_include_directories(romie_sim_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(romie_sim_world PUBLIC romie::robot romie::common Bullet::Bullet Eigen3::Eigen PRIVATE GeographicLib::GeographicLib yaml-cpp)
+target_link_libraries(romie_sim_world PUBLIC romie::planner romie::robot romie::common Bullet::Bullet Eigen3::Eigen PRIVATE GeographicLib::GeographicLib yaml-cpp)
 
 add_library(romie_sim_perception
   perception/src/lidar.cc

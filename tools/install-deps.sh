@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
-# The rendering libraries (OSMesa, libpng) join this list with the issue
-# that first uses them.
+# clang-14 and libFuzzer build the fuzz targets (tools/fuzz.sh). The rendering libraries (OSMesa,
+# libpng) join this list with the issue that first uses them.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkgconf
   libgeographiclib-dev liblemon-dev libglpk-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libeigen3-dev
   libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev liboctomap-dev
   libgtest-dev libbenchmark-dev libssl-dev
+  clang-14 libfuzzer-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
