@@ -26,7 +26,9 @@ int line_of(const YAML::Node& node);
 // throws InputError naming `key` at the node's line
 [[noreturn]] void fail(const Document& doc, const YAML::Node& node, const std::string& key, const std::string& message);
 
-// the child `key` of a map node; throws if `node` is not a map or (when required) lacks `key`
+// the child `key` of a map node; throws if `node` is not a map or (when required) lacks `key`.
+// Every reader below takes the key's whole path ("mission.drill_time_s"), reads its last part
+// from `map` and names the whole path in its messages, so every file reports keys one way
 YAML::Node child(const Document& doc, const YAML::Node& map, const std::string& key, bool required);
 
 // a finite number in [lo, hi]; `fallback` when the key is absent and not required

@@ -30,11 +30,16 @@ add_library(romie::planner ALIAS romie_planner)
 target_include_directories(romie_planner PUBLIC ${PROJECT_SOURCE_DIR})
 # vectorised max reductions (Q-learning's greedy choice) without -ffast-math
 set_source_files_properties(src/learning/q_learning.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-O3")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang says so where sanitizer instrumentation keeps a max reduction from vectorising; the
+  # Release build (GCC) vectorises them
+  set_property(SOURCE src/learning/q_learning.cc APPEND PROPERTY COMPILE_OPTIONS "-Wno-pass-failed")
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(romie_planner
   PUBLIC romie::common GeographicLib::GeographicLib
   PRIVATE LEMON::lemon nlohmann_json::nlohmann_json Threads::Threads)
-if(ROMIE_SANITIZE)
+if(ROMIE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a false -Wmaybe-uninitialized inside LEMON's containers when instrumented
   set_source_files_properties(src/construction/christofides.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 endif()

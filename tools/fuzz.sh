@@ -28,16 +28,19 @@ run() {
     "build-san/tests/fuzz/$1" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="build-san/findings/$1-" "build-san/corpus/$1" >"build-san/$1.log" 2>&1
 }
-failed=0
+failed=0 passed=0 found=0
 for ((i = 0; i < ${#targets[@]}; i += 2)); do
   pids=()
   for t in "${targets[@]:i:2}"; do run "$t" & pids+=("$!:$t"); done
   for p in "${pids[@]}"; do
     if wait "${p%%:*}"; then
       echo "${p#*:}: no finding in ${seconds} s ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-san/${p#*:}.log" | grep -o '[0-9]*$') runs)"
+      passed=$((passed + 1))
     else
       echo "${p#*:}: FINDING (build-san/${p#*:}.log, build-san/findings/)"; tail -30 "build-san/${p#*:}.log"; failed=1
+      found=$((found + 1))
     fi
   done
 done
+echo "fuzz: $passed passed, $found failed"
 exit $failed

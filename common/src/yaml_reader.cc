@@ -62,7 +62,7 @@ void fail(const Document& doc, const YAML::Node& node, const std::string& key, c
 
 YAML::Node child(const Document& doc, const YAML::Node& map, const std::string& key, bool required) {
   if (!map.IsMap()) fail(doc, map, key, "expected a map here");
-  YAML::Node value = map[key];
+  YAML::Node value = map[key.substr(key.rfind('.') + 1)];  // "mission.drill_time_s": drill_time_s of this map
   if (!value.IsDefined() || value.IsNull()) {
     if (required) fail(doc, map, key, "missing (required)");
     return YAML::Node(YAML::NodeType::Undefined);

@@ -42,15 +42,15 @@ int body_of_joint(const RobotDescription& r, const std::string& joint) {
 
 void read_wheels(const Context& c, const YAML::Node& node, RobotDescription* r) {
   yaml::reject_unknown_keys(c.doc, node, {"left", "right", "friction"}, "wheels");
-  r->wheel_friction = yaml::number(c.doc, node, "friction", 1.0, 0, 10);
+  r->wheel_friction = yaml::number(c.doc, node, "wheels.friction", 1.0, 0, 10);
   std::vector<double> radii;
   double y_left = 0, y_right = 0;
   r->wheel_max_torque = kInf;
   r->limits.max_wheel_speed = kInf;
   for (const bool left : {true, false}) {
     const std::string key = left ? "left" : "right";
-    const YAML::Node list = yaml::child(c.doc, node, key, true);
-    const std::vector<std::string> joints = yaml::texts(c.doc, node, key, true);
+    const YAML::Node list = yaml::child(c.doc, node, "wheels." + key, true);
+    const std::vector<std::string> joints = yaml::texts(c.doc, node, "wheels." + key, true);
     for (const std::string& j : joints) {
       const int b = body_of_joint(*r, j);
       if (b < 0) yaml::fail(c.doc, list, "wheels." + key, "no moving joint '" + j + "' in " + r->urdf_path);
@@ -82,11 +82,11 @@ void read_wheels(const Context& c, const YAML::Node& node, RobotDescription* r) 
 void read_drive(const Context& c, const YAML::Node& node, RobotDescription* r) {
   yaml::reject_unknown_keys(c.doc, node, {"max_speed_mps", "max_accel_mps2", "max_yaw_rate_radps", "max_yaw_accel_radps2", "track_scale"}, "drive");
   DriveLimits& l = r->limits;
-  l.max_speed = yaml::number(c.doc, node, "max_speed_mps", 0, 1e-3, 50, true);
-  l.max_accel = yaml::number(c.doc, node, "max_accel_mps2", 0, 1e-3, 100, true);
-  l.max_yaw_rate = yaml::number(c.doc, node, "max_yaw_rate_radps", 0, 1e-3, 20, true);
-  l.max_yaw_accel = yaml::number(c.doc, node, "max_yaw_accel_radps2", 0, 1e-3, 100, true);
-  r->geometry.track_scale = yaml::number(c.doc, node, "track_scale", 1.0, 0.5, 3.0);
+  l.max_speed = yaml::number(c.doc, node, "drive.max_speed_mps", 0, 1e-3, 50, true);
+  l.max_accel = yaml::number(c.doc, node, "drive.max_accel_mps2", 0, 1e-3, 100, true);
+  l.max_yaw_rate = yaml::number(c.doc, node, "drive.max_yaw_rate_radps", 0, 1e-3, 20, true);
+  l.max_yaw_accel = yaml::number(c.doc, node, "drive.max_yaw_accel_radps2", 0, 1e-3, 100, true);
+  r->geometry.track_scale = yaml::number(c.doc, node, "drive.track_scale", 1.0, 0.5, 3.0);
   const double top = l.max_wheel_speed * r->geometry.wheel_radius;
   if (l.max_speed > top * (1 + 1e-9))
     yaml::fail(c.doc, node["max_speed_mps"], "drive.max_speed_mps",
@@ -96,18 +96,18 @@ void read_drive(const Context& c, const YAML::Node& node, RobotDescription* r) {
 void read_lidar(const Context& c, const YAML::Node& node, RobotDescription* r) {
   yaml::reject_unknown_keys(c.doc, node, {"link", "beams", "layers", "vertical_fov_deg", "fov_deg", "rate_hz", "max_range_m", "range_noise_m"}, "lidar");
   LidarParams& l = r->lidar;
-  l.link = yaml::text(c.doc, node, "link", "", true);
+  l.link = yaml::text(c.doc, node, "lidar.link", "", true);
   const auto it = c.tree.body_of_link.find(l.link);
   if (it == c.tree.body_of_link.end()) yaml::fail(c.doc, node["link"], "lidar.link", "no link '" + l.link + "' in " + r->urdf_path);
   if (it->second != 0) yaml::fail(c.doc, node["link"], "lidar.link", "'" + l.link + "' must be fixed to the base (it is on a moving joint)");
   l.mount = r->base_in_body.inverse() * c.tree.link_in_body.at(l.link);
-  l.beams = static_cast<int>(yaml::integer(c.doc, node, "beams", 360, 1, 100000));
-  l.layers = static_cast<int>(yaml::integer(c.doc, node, "layers", 1, 1, 128));
-  l.vertical_fov_deg = yaml::number(c.doc, node, "vertical_fov_deg", 0, 0, 180);
-  l.fov_deg = yaml::number(c.doc, node, "fov_deg", 360, 1e-3, 360);
-  l.rate_hz = yaml::number(c.doc, node, "rate_hz", 10, 1e-3, 1000);
-  l.max_range_m = yaml::number(c.doc, node, "max_range_m", 12, 1e-2, 1000);
-  l.range_noise_m = yaml::number(c.doc, node, "range_noise_m", 0.01, 0, 10);
+  l.beams = static_cast<int>(yaml::integer(c.doc, node, "lidar.beams", 360, 1, 100000));
+  l.layers = static_cast<int>(yaml::integer(c.doc, node, "lidar.layers", 1, 1, 128));
+  l.vertical_fov_deg = yaml::number(c.doc, node, "lidar.vertical_fov_deg", 0, 0, 180);
+  l.fov_deg = yaml::number(c.doc, node, "lidar.fov_deg", 360, 1e-3, 360);
+  l.rate_hz = yaml::number(c.doc, node, "lidar.rate_hz", 10, 1e-3, 1000);
+  l.max_range_m = yaml::number(c.doc, node, "lidar.max_range_m", 12, 1e-2, 1000);
+  l.range_noise_m = yaml::number(c.doc, node, "lidar.range_noise_m", 0.01, 0, 10);
   if (l.layers > 1 && !(l.vertical_fov_deg > 0))
     yaml::fail(c.doc, node, "lidar.vertical_fov_deg", "several layers need a vertical field of view > 0");
 }
@@ -115,7 +115,7 @@ void read_lidar(const Context& c, const YAML::Node& node, RobotDescription* r) {
 void read_auger(const Context& c, const YAML::Node& node, RobotDescription* r) {
   yaml::reject_unknown_keys(c.doc, node, {"joint"}, "auger");
   AugerParams& a = r->auger;
-  a.joint = yaml::text(c.doc, node, "joint", "", true);
+  a.joint = yaml::text(c.doc, node, "auger.joint", "", true);
   a.body = body_of_joint(*r, a.joint);
   if (a.body < 0) yaml::fail(c.doc, node["joint"], "auger.joint", "no moving joint '" + a.joint + "' in " + r->urdf_path);
   const Body& b = r->bodies[a.body];

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -24,15 +25,18 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-Result romie(const std::string& args) {
+// romie with `args`, run by the shell after `prefix` (a wrapper such as timeout)
+Result romie_via(const std::string& prefix, const std::string& args) {
   // ctest runs tests in parallel processes: name the capture files after this test
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string stem = ::testing::TempDir() + "/romie_" + info->test_suite_name() + "_" + info->name();
   const std::string out = stem + ".out", err = stem + ".err";
-  const std::string cmd = std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = prefix + std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
+
+Result romie(const std::string& args) { return romie_via("", args); }
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/cli_" + name;
@@ -256,6 +260,26 @@ namespace {
 
 const std::string kSource = ROMIE_SOURCE_DIR;
 
+// the placed field for a GIS: lon/lat polygons on a geodetic world, and never metres in a .geojson
+TEST(CliWorld, WritesTheObstaclesAsGeoJsonPolygons) {
+  const std::string out = ::testing::TempDir() + "/boulders.geojson";
+  const Result r = romie("world " + kSource + "/worlds/ity-boulders.yaml --sites " + std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv --geojson " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto fc = nlohmann::json::parse(slurp(out));
+  ASSERT_EQ(fc["features"].size(), 366u);
+  for (const auto& f : fc["features"]) {
+    ASSERT_EQ(f["geometry"]["type"], "Polygon");
+    const auto& ring = f["geometry"]["coordinates"][0];
+    EXPECT_EQ(ring.front(), ring.back());
+    EXPECT_NEAR(ring[0][0].get<double>(), -8.10, 0.05);  // longitude first
+    EXPECT_NEAR(ring[0][1].get<double>(), 6.87, 0.05);
+  }
+  const Result planar = romie("world " + kSource + "/worlds/test-wall.yaml --geojson " + ::testing::TempDir() + "/wall.geojson");
+  EXPECT_EQ(planar.code, 2);
+  EXPECT_NE(planar.err.find("--geojson: "), std::string::npos) << planar.err;
+  EXPECT_EQ(romie("world " + kSource + "/worlds/test-wall.yaml --geojson " + ::testing::TempDir() + "/wall_local.json").code, 0);
+}
+
 TEST(CliWorld, DescribesAWorldAndARobot) {
   const Result r = romie("world " + kSource + "/worlds/ity-boulders.yaml --robot " + kSource + "/robot/romie.yaml --sites " +
                          std::string(ROMIE_DATA_DIR) + "/ity/ity_20.csv");
@@ -377,6 +401,51 @@ TEST(CliRun, TwoProcessesWithTheSameSeedWriteTheSameRun) {
   for (auto* m : {&ma, &mb})
     for (const char* k : {"wall_time_s", "real_time_factor", "wall_time_breakdown_s"}) m->erase(k);
   EXPECT_EQ(ma, mb);
+}
+
+}  // namespace
+
+namespace {
+
+// SIGINT ends a run cleanly: exit 1, end_reason interrupted, the directory written with every
+// site accounted for (a shell's `timeout -s INT` sends it after 3 s of a 50 s mission)
+TEST(CliRun, AnInterruptedRunWritesWhatItDid) {
+  const std::string out = ::testing::TempDir() + "/cli_run_interrupted";
+  const Result r = romie_via("timeout --preserve-status -s INT 3 ", "run " + kSource + "/scenarios/ity-20-open.yaml --no-render --quiet --out " + out);
+  EXPECT_EQ(r.code, 1) << r.err;
+  const auto m = nlohmann::json::parse(slurp(out + "/metrics.json"));
+  EXPECT_EQ(m["end_reason"], "interrupted");
+  EXPECT_FALSE(m["completed"].get<bool>());
+  EXPECT_TRUE(m["time_to_complete_s"].is_null());
+  EXPECT_GT(m["sites_not_reached"].get<int>(), 0);
+  EXPECT_EQ(m["drill_stops"].get<int>() + m["sites_skipped"].get<int>() + m["sites_not_reached"].get<int>(), 20);
+}
+
+// --dry-run runs nothing: it checks, places, warns about the site under the container with both
+// files' lines, and prints what would run
+TEST(CliRun, ADryRunChecksAndSaysWhatWouldRun) {
+  const std::string out = ::testing::TempDir() + "/cli_run_dry";
+  const Result r = romie("run " + kSource + "/scenarios/blocked-site.yaml --dry-run --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  EXPECT_EQ(plan["sites"], 6);
+  EXPECT_EQ(plan["sites_against_obstacles"], 1);
+  EXPECT_EQ(plan["inputs"].size(), 5u);
+  EXPECT_NE(r.err.find("blocked-site.sites.csv:5: site 3 lies inside obstacle 'container' ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("test-blocked.yaml:"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // a scenario with a repeated site is refused, naming both lines
+  const std::string sites = write_temp("twice.csv", "x,y\n0,0\n20,0\n0,0\n");
+  const std::string twice = write_temp("twice.yaml", "world: " + kSource + "/worlds/test-wall.yaml\nrobot: " + kSource + "/robot/romie.yaml\nsites: " + sites + "\n");
+  const Result d = romie("run " + twice + " --dry-run");
+  EXPECT_EQ(d.code, 2);
+  EXPECT_NE(d.err.find(sites + ":4: site 2 repeats site 0 (line 2)"), std::string::npos) << d.err;
+  // and a name that would leave out/
+  const std::string escape = write_temp("escape.yaml", "name: ../../etc\nworld: " + kSource + "/worlds/test-wall.yaml\nrobot: " + kSource +
+                                                          "/robot/romie.yaml\nsites: " + kSource + "/scenarios/wall-detour.sites.csv\n");
+  const Result e = romie("run " + escape + " --dry-run");
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find(escape + ":1: name: '../../etc' is not a run name"), std::string::npos) << e.err;
 }
 
 }  // namespace

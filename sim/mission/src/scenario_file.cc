@@ -90,16 +90,16 @@ Scenario load_scenario(const std::string& path) {
   const YAML::Node planner_node = yaml::child(doc, doc.root, "planner", false);
   if (planner_node.IsDefined()) {
     yaml::reject_unknown_keys(doc, planner_node, {"solver", "objective", "start_site", "rl_params"}, "planner");
-    m.solver = yaml::text(doc, planner_node, "solver", "");
-    const std::string objective = yaml::text(doc, planner_node, "objective", "open");
+    m.solver = yaml::text(doc, planner_node, "planner.solver", "");
+    const std::string objective = yaml::text(doc, planner_node, "planner.objective", "open");
     const auto parsed = planner::find_objective(objective);
     if (parsed && *parsed != planner::Objective::Path) m.objective = *parsed;
     else yaml::fail(doc, planner_node["objective"], "planner.objective", "expected open or closed (a mission starts on a site and either ends anywhere or comes back)");
-    m.start_site = static_cast<int>(yaml::integer(doc, planner_node, "start_site", 0, 0, s.sites.size() - 1));
+    m.start_site = static_cast<int>(yaml::integer(doc, planner_node, "planner.start_site", 0, 0, s.sites.size() - 1));
     if (!m.solver.empty() && !planner::find_solver(m.solver))
       yaml::fail(doc, planner_node["solver"], "planner.solver", "unknown solver '" + m.solver + "' (romie solvers lists them)");
     // the Q-learners' setting by name: the study's text (their default) or its published code
-    const std::string rl = yaml::text(doc, planner_node, "rl_params", "study-text");
+    const std::string rl = yaml::text(doc, planner_node, "planner.rl_params", "study-text");
     const auto learning = planner::find_learning_setting(rl);
     if (!learning)
       yaml::fail(doc, planner_node["rl_params"], "planner.rl_params", "expected study-text or study-code, not '" + rl + "'");
@@ -113,30 +113,30 @@ Scenario load_scenario(const std::string& path) {
                                              "leg_timeout_base_s", "leg_timeout_factor", "max_recoveries", "stuck_window_s", "stuck_progress_m",
                                              "no_path_patience_s"},
                               "mission");
-    m.drill_time_s = yaml::number(doc, mission, "drill_time_s", m.drill_time_s, 0, 86400);
-    m.site_tolerance_m = yaml::number(doc, mission, "site_tolerance_m", m.site_tolerance_m, 0.05, 10);
-    m.max_speed_mps = yaml::number(doc, mission, "max_speed_mps", 0, 0, s.robot.limits.max_speed);
-    m.return_to_start = yaml::boolean(doc, mission, "return_to_start", false);
-    m.time_cap_s = yaml::number(doc, mission, "time_cap_s", m.time_cap_s, 1, 1e7);
-    m.leg_timeout_base_s = yaml::number(doc, mission, "leg_timeout_base_s", m.leg_timeout_base_s, 1, 1e6);
-    m.leg_timeout_factor = yaml::number(doc, mission, "leg_timeout_factor", m.leg_timeout_factor, 1, 100);
-    m.max_recoveries = static_cast<int>(yaml::integer(doc, mission, "max_recoveries", m.max_recoveries, 0, 100));
-    m.stuck_window_s = yaml::number(doc, mission, "stuck_window_s", m.stuck_window_s, 1, 1e4);
-    m.stuck_progress_m = yaml::number(doc, mission, "stuck_progress_m", m.stuck_progress_m, 0.01, 100);
-    m.no_path_patience_s = yaml::number(doc, mission, "no_path_patience_s", m.no_path_patience_s, 0.5, 1e4);
+    m.drill_time_s = yaml::number(doc, mission, "mission.drill_time_s", m.drill_time_s, 0, 86400);
+    m.site_tolerance_m = yaml::number(doc, mission, "mission.site_tolerance_m", m.site_tolerance_m, 0.05, 10);
+    m.max_speed_mps = yaml::number(doc, mission, "mission.max_speed_mps", 0, 0, s.robot.limits.max_speed);
+    m.return_to_start = yaml::boolean(doc, mission, "mission.return_to_start", false);
+    m.time_cap_s = yaml::number(doc, mission, "mission.time_cap_s", m.time_cap_s, 1, 1e7);
+    m.leg_timeout_base_s = yaml::number(doc, mission, "mission.leg_timeout_base_s", m.leg_timeout_base_s, 1, 1e6);
+    m.leg_timeout_factor = yaml::number(doc, mission, "mission.leg_timeout_factor", m.leg_timeout_factor, 1, 100);
+    m.max_recoveries = static_cast<int>(yaml::integer(doc, mission, "mission.max_recoveries", m.max_recoveries, 0, 100));
+    m.stuck_window_s = yaml::number(doc, mission, "mission.stuck_window_s", m.stuck_window_s, 1, 1e4);
+    m.stuck_progress_m = yaml::number(doc, mission, "mission.stuck_progress_m", m.stuck_progress_m, 0.01, 100);
+    m.no_path_patience_s = yaml::number(doc, mission, "mission.no_path_patience_s", m.no_path_patience_s, 0.5, 1e4);
   }
   const YAML::Node sensing = yaml::child(doc, doc.root, "sensing", false);
   if (sensing.IsDefined()) {
     yaml::reject_unknown_keys(doc, sensing, {"physics_step_s", "map_resolution_m", "lidar_beams", "lidar_layers", "lidar_vertical_fov_deg", "lidar_rate_hz", "lidar_range_m"}, "sensing");
-    s.physics.step_s = yaml::number(doc, sensing, "physics_step_s", s.physics.step_s, 1e-4, 0.02);
-    s.mapping.resolution_m = yaml::number(doc, sensing, "map_resolution_m", s.mapping.resolution_m, 0.02, 1.0);
+    s.physics.step_s = yaml::number(doc, sensing, "sensing.physics_step_s", s.physics.step_s, 1e-4, 0.02);
+    s.mapping.resolution_m = yaml::number(doc, sensing, "sensing.map_resolution_m", s.mapping.resolution_m, 0.02, 1.0);
     robot::LidarParams& l = s.robot.lidar;
-    l.beams = static_cast<int>(yaml::integer(doc, sensing, "lidar_beams", l.beams, 1, 100000));
-    l.layers = static_cast<int>(yaml::integer(doc, sensing, "lidar_layers", l.layers, 1, 128));
-    l.vertical_fov_deg = yaml::number(doc, sensing, "lidar_vertical_fov_deg", l.vertical_fov_deg, 0, 90);
-    l.rate_hz = yaml::number(doc, sensing, "lidar_rate_hz", l.rate_hz, 0.1, 100);
-    l.max_range_m = yaml::number(doc, sensing, "lidar_range_m", l.max_range_m, 1, 200);
-    if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
+    l.beams = static_cast<int>(yaml::integer(doc, sensing, "sensing.lidar_beams", l.beams, 1, 100000));
+    l.layers = static_cast<int>(yaml::integer(doc, sensing, "sensing.lidar_layers", l.layers, 1, 128));
+    l.vertical_fov_deg = yaml::number(doc, sensing, "sensing.lidar_vertical_fov_deg", l.vertical_fov_deg, 0, 90);
+    l.rate_hz = yaml::number(doc, sensing, "sensing.lidar_rate_hz", l.rate_hz, 0.1, 100);
+    l.max_range_m = yaml::number(doc, sensing, "sensing.lidar_range_m", l.max_range_m, 1, 200);
+    if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
   }
   // the robot cannot start inside an obstacle (generated ones keep clear of every site already)
   const Eigen::Vector2d start = s.sites_xy[m.start_site];
@@ -151,16 +151,16 @@ Scenario load_scenario(const std::string& path) {
   if (nav.IsDefined()) {
     yaml::reject_unknown_keys(doc, nav, {"local_planner", "controller", "grid_size_m", "grid_resolution_m", "lethal_radius_m", "inflation_radius_m"}, "navigation");
     NavigationSettings& n = s.navigation;
-    n.local_planner = yaml::text(doc, nav, "local_planner", n.local_planner);
+    n.local_planner = yaml::text(doc, nav, "navigation.local_planner", n.local_planner);
     if (!make_local_planner(n.local_planner, 1))
       yaml::fail(doc, nav["local_planner"], "navigation.local_planner", "unknown local planner '" + n.local_planner + "' (known: " + joined(local_planner_names()) + ")");
-    n.controller = yaml::text(doc, nav, "controller", n.controller);
+    n.controller = yaml::text(doc, nav, "navigation.controller", n.controller);
     if (!make_controller(n.controller, n.follower))
       yaml::fail(doc, nav["controller"], "navigation.controller", "unknown controller '" + n.controller + "' (known: " + joined(controller_names()) + ")");
-    s.navigation.grid.size_m = yaml::number(doc, nav, "grid_size_m", s.navigation.grid.size_m, 4, 200);
-    s.navigation.grid.resolution_m = yaml::number(doc, nav, "grid_resolution_m", s.navigation.grid.resolution_m, 0.05, 1);
-    s.navigation.grid.lethal_radius_m = yaml::number(doc, nav, "lethal_radius_m", s.navigation.grid.lethal_radius_m, 0.05, 10);
-    s.navigation.grid.inflation_radius_m = yaml::number(doc, nav, "inflation_radius_m", s.navigation.grid.inflation_radius_m, s.navigation.grid.lethal_radius_m, 20);
+    s.navigation.grid.size_m = yaml::number(doc, nav, "navigation.grid_size_m", s.navigation.grid.size_m, 4, 200);
+    s.navigation.grid.resolution_m = yaml::number(doc, nav, "navigation.grid_resolution_m", s.navigation.grid.resolution_m, 0.05, 1);
+    s.navigation.grid.lethal_radius_m = yaml::number(doc, nav, "navigation.lethal_radius_m", s.navigation.grid.lethal_radius_m, 0.05, 10);
+    s.navigation.grid.inflation_radius_m = yaml::number(doc, nav, "navigation.inflation_radius_m", s.navigation.grid.inflation_radius_m, s.navigation.grid.lethal_radius_m, 20);
   }
   return s;
 }
