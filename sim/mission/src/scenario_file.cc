@@ -43,9 +43,11 @@ void check_name(const yaml::Document& doc, const std::string& name) {
   const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
   });
-  if (name.empty() || name.size() > 100 || !plain || name[0] == '.')
-    yaml::fail(doc, doc.root["name"], "name",
-               "'" + excerpt(name) + "' is not a run name: 1 to 100 letters, digits, '-', '_' or '.', not starting with '.'");
+  if (!name.empty() && name.size() <= 100 && plain && name[0] != '.') return;
+  const std::string rule = "1 to 100 letters, digits, '-', '_' or '.', not starting with '.'";
+  if (!doc.root["name"].IsDefined())
+    yaml::fail(doc, doc.root, "name", "missing, and the file's name '" + excerpt(name) + "' is not a run name (" + rule + "): give the scenario a name");
+  yaml::fail(doc, doc.root["name"], "name", "'" + excerpt(name) + "' is not a run name: " + rule);
 }
 
 }  // namespace
