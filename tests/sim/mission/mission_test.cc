@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
+#include "sim/test_scenarios.h"
 #include "temp_files.h"
 
 namespace romie::sim {
@@ -97,19 +98,9 @@ TEST(Mission, AClosedRouteComesBackToTheStartPastTheBlockedSite) {
   EXPECT_LT(std::hypot(end.x - s.sites_xy[0].x(), end.y - s.sites_xy[0].y()), s.mission.site_tolerance_m + 0.1);
 }
 
-// wall-detour.yaml with its paths made absolute (it is written elsewhere) and another time cap
-std::string wall_detour_capped_at(const std::string& cap_s) {
-  std::string text = testing::read_file(kScenarios + "/wall-detour.yaml");
-  text.replace(text.find("time_cap_s: 1200"), 16, "time_cap_s: " + cap_s);
-  text.replace(text.find("../worlds"), 9, ROMIE_SOURCE_DIR "/worlds");
-  text.replace(text.find("../robot"), 8, ROMIE_SOURCE_DIR "/robot");
-  text.replace(text.find("wall-detour.sites.csv"), 21, kScenarios + "/wall-detour.sites.csv");
-  return text;
-}
-
 TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
   testing::TempDir dir;
-  const Scenario s = load_scenario(dir.write("capped.yaml", wall_detour_capped_at("20")));
+  const Scenario s = load_scenario(dir.write("capped.yaml", testing::wall_detour_capped_at("20")));
   const RunRecord r = run_mission(s, 1);
   EXPECT_FALSE(r.completed);
   EXPECT_EQ(r.metrics.end.cause, EndCause::TimeCap);
@@ -120,7 +111,7 @@ TEST(Mission, HittingTheTimeCapEndsTheRunUncompleted) {
 // the plan event names the setting
 TEST(Mission, AQLearnerPlansInTheScenariosSetting) {
   testing::TempDir dir;
-  std::string text = wall_detour_capped_at("5");
+  std::string text = testing::wall_detour_capped_at("5");
   const std::string planner_line = "planner: {objective: open, start_site: 0}";
   text.replace(text.find(planner_line), planner_line.size(), "planner: {solver: DOUBLE_Q_LEARNING, rl_params: study-code}");
   const Scenario s = load_scenario(dir.write("ql.yaml", text));

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
+#include "sim/test_scenarios.h"
 #include "temp_files.h"
 
 namespace romie::sim {
@@ -124,12 +125,7 @@ TEST(RunDirectory, ARealRunReadsBackAsDocumented) {
 
 TEST(RunDirectory, ACappedRunAccountsForEverySiteAndHasNoTimeToComplete) {
   testing::TempDir dir;
-  std::string text = testing::read_file(kSource + "/scenarios/wall-detour.yaml");
-  text.replace(text.find("time_cap_s: 1200"), 16, "time_cap_s: 20");
-  text.replace(text.find("../worlds"), 9, kSource + "/worlds");
-  text.replace(text.find("../robot"), 8, kSource + "/robot");
-  text.replace(text.find("wall-detour.sites.csv"), 21, kSource + "/scenarios/wall-detour.sites.csv");
-  const Scenario s = load_scenario(dir.write("capped.yaml", text));
+  const Scenario s = load_scenario(dir.write("capped.yaml", testing::wall_detour_capped_at("20")));
   const std::string out = dir.root() + "/capped";
   const RunRecord run = run_to_directory(s, 1, out);
   EXPECT_FALSE(run.completed);
@@ -157,12 +153,7 @@ TEST(RunDirectory, ACappedRunAccountsForEverySiteAndHasNoTimeToComplete) {
 
 TEST(RunDirectory, ARerunReplacesTheWholeDirectoryAndOtherFoldersAreRefused) {
   testing::TempDir dir;
-  std::string text = testing::read_file(kSource + "/scenarios/wall-detour.yaml");
-  text.replace(text.find("time_cap_s: 1200"), 16, "time_cap_s: 2");
-  text.replace(text.find("../worlds"), 9, kSource + "/worlds");
-  text.replace(text.find("../robot"), 8, kSource + "/robot");
-  text.replace(text.find("wall-detour.sites.csv"), 21, kSource + "/scenarios/wall-detour.sites.csv");
-  const Scenario s = load_scenario(dir.write("short.yaml", text));
+  const Scenario s = load_scenario(dir.write("short.yaml", testing::wall_detour_capped_at("2")));
   const std::string out = dir.root() + "/again";
   run_to_directory(s, 1, out);
   dir.write("again/frames/old.png", "an earlier run's frame");
