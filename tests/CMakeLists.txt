@@ -28,6 +28,7 @@ add_executable(romie_tests
   sim/navigation/turn_guard_test.cc
   sim/perception/lidar_test.cc
   sim/perception/occupancy_map_test.cc
+  sim/report/progress_test.cc
   sim/report/run_directory_test.cc
   sim/world/physics_world_test.cc
   sim/world/world_file_test.cc
