@@ -9,3 +9,15 @@ planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 60
   time_cap_s: 3000
+# measured 2026-12-23 (seed 1): 5 drilled, site 3 skipped (enclosed), 481.3 s, no collision,
+# 94.3 m driven of 90.2 planned, 0.21 m closest; bounds with a stated margin
+expect:
+  drill_stops: {eq: 5}
+  sites_skipped: {eq: 1}
+  collisions: {max: 0}
+  time_to_complete_s: {near: 481, tol_pct: 10}
+  min_clearance_m: {min: 0.1}
+  driven_over_planned: {max: 1.2}
+  sites:
+    3: {status: skipped, cause: enclosed}
+    others: drilled

@@ -32,6 +32,8 @@ add_library(romie_sim_mission
   mission/src/drive_leg.cc
   mission/src/events.cc
   mission/src/executive.cc
+  mission/src/expectations.cc
+  mission/src/expectations_file.cc
   mission/src/leg.cc
   mission/src/metrics.cc
   mission/src/route_planning.cc

@@ -20,6 +20,7 @@ add_executable(romie_tests
   robot/drive_model_test.cc
   robot/robot_description_test.cc
   sim/mission/events_test.cc
+  sim/mission/expectations_test.cc
   sim/mission/leg_test.cc
   sim/mission/mission_test.cc
   sim/mission/observer_test.cc

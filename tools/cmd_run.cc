@@ -70,7 +70,12 @@ int run_scenario(const RunArgs& a) {
   const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers, "--out", &interrupted);
   progress.finish();
   if (!a.no_render && !a.quiet) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";
+  // a scenario with expectations passes or fails by them (a capped run may be what it expects);
+  // one without, by whether the mission completed
+  for (const sim::Verdict& v : run.metrics.verdicts)
+    std::cerr << "romie run: " << (v.passed ? "pass" : "FAIL") << " " << v.name << ": expected " << v.expected << ", got " << v.actual << "\n";
   std::cout << run.metrics.to_json().dump() << std::endl;
+  if (!scenario.expectations.empty()) return run.metrics.expectations_met() ? 0 : 1;
   return run.completed ? 0 : 1;
 }
 

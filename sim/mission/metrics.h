@@ -3,6 +3,7 @@
 // deterministic.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/mission/expectations.h"
 #include "sim/mission/scenario.h"
 #include "sim/mission/site_outcome.h"
 
@@ -47,6 +49,11 @@ struct Metrics {
   std::size_t obstacles = 0;
   double wall_time_s = 0;
   WallTimes wall_breakdown;
+  std::vector<Verdict> verdicts;  // the scenario's expectations judged on this run (none: it has none)
+
+  bool expectations_met() const {
+    return std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.passed; });
+  }
 
   std::size_t sites_skipped() const;
   std::size_t sites_not_reached() const;

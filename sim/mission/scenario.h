@@ -12,6 +12,7 @@
 
 #include "planner/sites.h"
 #include "robot/robot_description.h"
+#include "sim/mission/expectations.h"
 #include "sim/mission/mission_settings.h"
 #include "sim/navigation/navigation_settings.h"
 #include "sim/perception/mapping_settings.h"
@@ -41,6 +42,7 @@ struct Scenario {
   PhysicsSettings physics;
   MappingSettings mapping;
   NavigationSettings navigation;
+  std::vector<Expectation> expectations;    // expect: what the run must come to
 };
 
 // parse a scenario file and everything it names; throws InputError naming file, line and key

@@ -23,6 +23,9 @@ enum class SkipCause {
   Timeout,      // the leg's time ran out
 };
 
+// goal_blocked, boxed_in, enclosed, stuck, timeout: what metrics and expectations call a cause
+const char* to_string(SkipCause c);
+
 struct SkipReason {
   SkipCause cause = SkipCause::Timeout;
   long amount = 0;  // Stuck: recoveries made; Timeout: the leg's allowance in whole seconds

@@ -449,3 +449,31 @@ TEST(CliRun, ADryRunChecksAndSaysWhatWouldRun) {
 }
 
 }  // namespace
+
+namespace {
+
+// expectations decide romie run's exit code when a scenario has them: each verdict printed and
+// written into metrics.json
+TEST(CliRun, ExpectationsArePrintedWrittenAndDecideTheExitCode) {
+  const std::string out = ::testing::TempDir() + "/cli_run_expect";
+  const Result r = romie("run " + kSource + "/scenarios/blocked-site.yaml --no-render --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("romie run: pass site.3: expected skipped (enclosed), got skipped (enclosed)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("romie run: pass drill_stops: expected == 5, got 5"), std::string::npos) << r.err;
+  const auto m = nlohmann::json::parse(slurp(out + "/metrics.json"));
+  ASSERT_EQ(m["expectations"].size(), 6u + 1u + 5u);  // six metrics, site 3, the five others
+  for (const auto& v : m["expectations"]) EXPECT_TRUE(v["passed"].get<bool>()) << v;
+  const std::string head = "world: " + kSource + "/worlds/test-wall.yaml\nrobot: " + kSource + "/robot/romie.yaml\nsites: " + kSource +
+                           "/scenarios/wall-detour.sites.csv\nmission: {time_cap_s: 5, drill_time_s: 1}\n";
+  // a run that completed but missed an expectation fails ...
+  const Result missed = romie("run " + write_temp("missed.yaml", head + "expect: {drill_stops: {eq: 2}}\n") + " --no-render --out " +
+                              ::testing::TempDir() + "/cli_run_missed");
+  EXPECT_EQ(missed.code, 1) << missed.err;
+  EXPECT_NE(missed.err.find("romie run: FAIL drill_stops: expected == 2, got 1"), std::string::npos) << missed.err;
+  // ... and a capped run that expects to be capped passes
+  const Result capped = romie("run " + write_temp("capped_ok.yaml", head + "expect: {completed: {eq: false}, end_reason: {eq: time_cap}}\n") +
+                              " --no-render --out " + ::testing::TempDir() + "/cli_run_capped_ok");
+  EXPECT_EQ(capped.code, 0) << capped.err;
+}
+
+}  // namespace

@@ -170,6 +170,7 @@ RunRecord run_mission(const Scenario& scenario, std::uint64_t seed, const std::v
   const bool completed = end.cause == EndCause::AllSitesDone;
   RunRecord record;
   record.metrics = metrics_of(s, end, completed, seconds_since(wall_start));
+  record.metrics.verdicts = judge(scenario.expectations, record.metrics.to_json());
   record.events = std::move(s.events);
   record.trajectory = std::move(s.trajectory);
   record.planned_order = s.planned_order;

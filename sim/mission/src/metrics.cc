@@ -30,10 +30,13 @@ nlohmann::json Metrics::to_json() const {
     if (r.status == SiteStatus::Drilled) j["position_error_m"] = to_mm(r.arrival_error_m);
     if (r.skip) {
       j["reason"] = r.skip->text();
+      j["cause"] = to_string(r.skip->cause);
       skipped.push_back({{"site", r.site}, {"reason", r.skip->text()}, {"t", to_ms(r.time_s)}});
     }
     if (r.site >= 0 && static_cast<std::size_t>(r.site) < sites_total) by_site[r.site] = j;
   }
+  nlohmann::json expectations = nlohmann::json::array();
+  for (const Verdict& v : verdicts) expectations.push_back(sim::to_json(v));
   nlohmann::json inputs_json = nlohmann::json::array();
   for (const InputFile& f : inputs) inputs_json.push_back({{"role", f.role}, {"path", f.path}, {"sha256", f.sha256}});
   const WallTimes& w = wall_breakdown;
@@ -70,6 +73,7 @@ nlohmann::json Metrics::to_json() const {
       {"obstacles", obstacles},
       {"wall_time_s", to_ms(wall_time_s)},
       {"real_time_factor", rounded(real_time_factor(), 10)},
+      {"expectations", expectations},
       {"wall_time_breakdown_s",
        {{"physics", to_ms(w.physics)}, {"lidar", to_ms(w.lidar)}, {"mapping", to_ms(w.mapping)}, {"local_planning", to_ms(w.local_planning)},
         {"control", to_ms(w.control)}, {"route_planning", to_ms(w.route_planning)}}},

@@ -8,6 +8,7 @@
 #include "common/yaml_reader.h"
 #include "planner/solver.h"
 #include "sim/mission/scenario.h"
+#include "sim/mission/src/expectations_file.h"
 #include "sim/navigation/controller.h"
 #include "sim/navigation/local_planner.h"
 
@@ -54,7 +55,7 @@ void check_name(const yaml::Document& doc, const std::string& name) {
 
 Scenario load_scenario(const std::string& path) {
   const yaml::Document doc = yaml::load(path);
-  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation"}, "");
+  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation", "expect"}, "");
   Scenario s;
   s.path = path;
   s.inputs.push_back({"scenario", path, path, sha256_of_file(path)});
@@ -164,6 +165,8 @@ Scenario load_scenario(const std::string& path) {
     s.navigation.grid.lethal_radius_m = yaml::number(doc, nav, "navigation.lethal_radius_m", s.navigation.grid.lethal_radius_m, 0.05, 10);
     s.navigation.grid.inflation_radius_m = yaml::number(doc, nav, "navigation.inflation_radius_m", s.navigation.grid.inflation_radius_m, s.navigation.grid.lethal_radius_m, 20);
   }
+  const YAML::Node expect = yaml::child(doc, doc.root, "expect", false);
+  if (expect.IsDefined()) s.expectations = read_expectations(doc, expect);
   return s;
 }
 

@@ -11,6 +11,17 @@ const char* to_string(SiteStatus s) {
   return "unknown";
 }
 
+const char* to_string(SkipCause c) {
+  switch (c) {
+    case SkipCause::GoalBlocked: return "goal_blocked";
+    case SkipCause::BoxedIn: return "boxed_in";
+    case SkipCause::Enclosed: return "enclosed";
+    case SkipCause::Stuck: return "stuck";
+    case SkipCause::Timeout: return "timeout";
+  }
+  return "unknown";
+}
+
 std::string SkipReason::text() const {
   switch (cause) {
     case SkipCause::GoalBlocked: return "site inside or against a sensed obstacle";
