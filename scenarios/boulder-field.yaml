@@ -9,3 +9,12 @@ planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 60
   time_cap_s: 5000
+# measured 2026-12-23 (seed 1): 7 of 7 drilled in 885.9 s, no collision, 271.4 m driven of 268.0
+# planned, 0.26 m closest; bounds with a stated margin
+expect:
+  drill_stops: {eq: 7}
+  collisions: {max: 0}
+  time_to_complete_s: {near: 886, tol_pct: 10}
+  min_clearance_m: {min: 0.1}
+  driven_over_planned: {max: 1.2}
+  sites: {others: drilled}

@@ -8,3 +8,11 @@ planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 120
   time_cap_s: 100000
+# measured 2026-12-23 (seed 1): 100 of 100 drilled in 34472 s, no collision, 25247 m driven of
+# 25263 m planned, 0.29 m closest; bounds with a stated margin
+expect:
+  drill_stops: {eq: 100}
+  collisions: {max: 0}
+  time_to_complete_s: {near: 34472, tol_pct: 3}
+  min_clearance_m: {min: 0.1}
+  driven_over_planned: {max: 1.05}

@@ -9,3 +9,10 @@ planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 120
   time_cap_s: 30000
+# measured 2026-12-23 (seed 1): 20 of 20 drilled in 12867 s, no collision, 12224 m driven of
+# 12226 m planned; bounds with a stated margin
+expect:
+  drill_stops: {eq: 20}
+  collisions: {max: 0}
+  time_to_complete_s: {near: 12867, tol_pct: 2}
+  driven_over_planned: {max: 1.05}

@@ -8,3 +8,11 @@ planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 30
   time_cap_s: 1200
+# measured 2026-12-23 (seed 1): both sites drilled in 138.1 s, no collision, 32.3 m driven round
+# the wall where the straight line is 20 m, 0.27 m closest; bounds with a stated margin
+expect:
+  drill_stops: {eq: 2}
+  collisions: {max: 0}
+  time_to_complete_s: {near: 138, tol_pct: 10}
+  distance_driven_m: {min: 25}
+  min_clearance_m: {min: 0.1}

@@ -26,9 +26,19 @@ nlohmann::json without_wall_times(const Metrics& metrics) {
   return m;
 }
 
+// the scenario's own expectations held; the failed ones listed
+std::string failed_expectations(const RunRecord& r) {
+  std::string out;
+  for (const Verdict& v : r.metrics.verdicts)
+    if (!v.passed) out += v.name + ": expected " + v.expected + ", got " + v.actual + "\n";
+  return out;
+}
+
 TEST(Mission, ABlockedSiteIsSkippedWithItsReasonAndTheRestDrilled) {
   const Scenario s = load_scenario(kScenarios + "/blocked-site.yaml");
   const RunRecord r = run_mission(s, s.seed);
+  EXPECT_FALSE(r.metrics.verdicts.empty());
+  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 5);
   EXPECT_EQ(r.metrics.sites_skipped(), 1);
@@ -74,6 +84,8 @@ TEST(Mission, SameScenarioAndSeedGiveIdenticalRuns) {
 TEST(Mission, GoesRoundAWall) {
   const Scenario s = load_scenario(kScenarios + "/wall-detour.yaml");
   const RunRecord r = run_mission(s, s.seed);
+  EXPECT_FALSE(r.metrics.verdicts.empty());
+  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 2);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -186,6 +198,8 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
 TEST(MissionLong, Ity20OpenDrillsEverySite) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-open.yaml");
   const RunRecord r = run_mission(s, s.seed);
+  EXPECT_FALSE(r.metrics.verdicts.empty());
+  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 20);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -197,6 +211,8 @@ TEST(MissionLong, Ity20OpenDrillsEverySite) {
 TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-boulders.yaml");
   const RunRecord r = run_mission(s, s.seed);
+  EXPECT_FALSE(r.metrics.verdicts.empty());
+  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 20);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -206,6 +222,8 @@ TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
 TEST(MissionLong, DenseBoulderFieldWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/boulder-field.yaml");
   const RunRecord r = run_mission(s, s.seed);
+  EXPECT_FALSE(r.metrics.verdicts.empty());
+  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 7);
   EXPECT_EQ(r.metrics.collisions, 0);
