@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace romie {
 
@@ -30,6 +31,13 @@ class InputError : public std::runtime_error {
 // megabyte long)
 inline std::string excerpt(const std::string& value, std::size_t max = 40) {
   return value.size() <= max ? value : value.substr(0, max) + "...";
+}
+
+// names as a message lists them: "a, b, c"
+inline std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 }  // namespace romie

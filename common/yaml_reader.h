@@ -51,4 +51,24 @@ void reject_unknown_keys(const Document& doc, const YAML::Node& map, const std::
 // `relative` resolved against the directory of the document
 std::string resolve_path(const Document& doc, const std::string& relative);
 
+// a file the document names under the top-level `key`: its name as written and as resolved
+struct NamedFile {
+  std::string given, resolved;
+};
+
+// `load(file)` for the file named under `key` (required); an error about that file as a whole
+// (it cannot be opened, it is a folder) says where its name came from
+// ("scenario.yaml:2: world: worlds/x.yaml: cannot open file"); errors inside it pass unchanged
+template <class Load>
+auto load_named(const Document& doc, const std::string& key, Load load) {
+  const std::string given = text(doc, doc.root, key, "", true);
+  const NamedFile named{given, resolve_path(doc, given)};
+  try {
+    return load(named);
+  } catch (const InputError& e) {
+    if (e.where() != named.resolved || e.line() > 0) throw;
+    fail(doc, doc.root[key], key, named.given + ": " + e.message());
+  }
+}
+
 }  // namespace romie::yaml

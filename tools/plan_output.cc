@@ -9,16 +9,10 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/rounding.h"
 
 namespace romie::tools {
 namespace {
-
-// v to the nearest step (a power of ten below 1): dividing by the whole number 1/step gives the
-// double nearest the decimal, which prints as one (0.000119, not 0.00011899999999999999)
-double round_to(double v, double step) {
-  const double per = std::round(1 / step);
-  return std::round(v * per) / per;
-}
 
 std::string extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
@@ -68,17 +62,17 @@ nlohmann::json plan_to_json(const planner::PlanResult& r, const planner::SiteSet
     for (int k : r.order) names.push_back(sites.name[k]);
     j["order_names"] = names;
   }
-  j["length_m"] = round_to(r.length, 1e-3);
+  j["length_m"] = to_mm(r.length);
   if (r.lower_bound) {
-    j["lower_bound_m"] = round_to(*r.lower_bound, 1e-3);
-    j["gap_to_bound_pct"] = round_to(100.0 * (r.length - *r.lower_bound) / std::max(*r.lower_bound, 1e-12), 1e-4);
+    j["lower_bound_m"] = to_mm(*r.lower_bound);
+    j["gap_to_bound_pct"] = rounded(100.0 * (r.length - *r.lower_bound) / std::max(*r.lower_bound, 1e-12), 1e4);
     j["bound_method"] = r.bound_method;
   } else {
     j["lower_bound_m"] = nullptr;
   }
   j["proven_optimal"] = r.proven_optimal;
-  j["time_s"] = round_to(r.time_s, 1e-6);
-  j["bound_time_s"] = round_to(r.bound_time_s, 1e-6);
+  j["time_s"] = rounded(r.time_s, 1e6);
+  j["bound_time_s"] = rounded(r.bound_time_s, 1e6);
   if (std::isfinite(r.time_limit_s)) j["time_limit_s"] = r.time_limit_s;
   else j["time_limit_s"] = nullptr;
   j["hit_time_limit"] = r.hit_time_limit();

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The oracle of a change that must not change what runs produce: runs every bundled scenario
-# (or those named) with two romie binaries and compares their run directories. events.jsonl,
-# trajectory.csv and route.geojson must be byte-identical, metrics.json identical apart from its
-# wall-time fields (wall_time_s, real_time_factor, wall_time_breakdown_s).
+# (or those named) with two romie binaries and compares their run directories. Both must hold
+# the same files, each byte-identical, except metrics.json, which must be identical apart from
+# its wall-time fields (wall_time_s, real_time_factor, wall_time_breakdown_s) and the build's
+# version (romie), which differ between any two builds.
 #   tools/same-records.sh OLD_ROMIE NEW_ROMIE [scenarios/x.yaml ...]
 # An old binary comes from any commit: git worktree add /tmp/old REV && bash /tmp/old/tools/build.sh
 # Exit 0 when every scenario matches, 1 when one differs (the differing files are named).
@@ -17,7 +18,7 @@ trap 'rm -rf "$work"' EXIT
 # metrics.json without its wall-time fields, keys sorted, one value a line
 strip_wall() {
   python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))
-for k in ("wall_time_s","real_time_factor","wall_time_breakdown_s"): m.pop(k,None)
+for k in ("wall_time_s","real_time_factor","wall_time_breakdown_s","romie"): m.pop(k,None)
 print(json.dumps(m,indent=1,sort_keys=True))' "$1"
 }
 status=0
@@ -30,7 +31,9 @@ for s in "${scenarios[@]}"; do
     echo "$name $side: $(( ($(date +%s%N) - start) / 1000000 )) ms wall"
   done
   bad=()
-  for f in events.jsonl trajectory.csv route.geojson; do
+  # every file of either directory, metrics.json apart
+  files=$( (ls "$work/old/$name" "$work/new/$name" 2>/dev/null || true) | grep -v -e '^$' -e ':$' -e '^metrics.json$' | sort -u)
+  for f in $files; do
     cmp -s "$work/old/$name/$f" "$work/new/$name/$f" || bad+=("$f")
   done
   if [ -f "$work/old/$name/metrics.json" ] && [ -f "$work/new/$name/metrics.json" ]; then

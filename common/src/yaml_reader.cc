@@ -169,9 +169,7 @@ void reject_unknown_keys(const Document& doc, const YAML::Node& map, const std::
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      fail(doc, kv.first, (where.empty() ? "" : where + ".") + excerpt(key), "unknown key (known: " + list + ")");
+      fail(doc, kv.first, (where.empty() ? "" : where + ".") + excerpt(key), "unknown key (known: " + joined(known) + ")");
     }
   }
 }

@@ -22,9 +22,15 @@ const char* to_string(SolveStatus s) {
 
 namespace {
 
-PlanResult plan_distinct(const SiteSet& sites, const PlanRequest& request) {
+// the solver a request names (the default when it names none)
+const SolverInfo& solver_of(const PlanRequest& request) {
   const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
   if (!solver) throw RequestError("solver", "unknown solver '" + request.solver + "' (see romie solvers)");
+  return *solver;
+}
+
+PlanResult plan_distinct(const SiteSet& sites, const PlanRequest& request) {
+  const SolverInfo* solver = &solver_of(request);
   const bool learner = solver->family == SolverFamily::ReinforcementLearning;
   if (learner) check_learning_params(request.options.learning);
   const Problem problem(sites, request.spec);
@@ -127,9 +133,7 @@ PlanResult plan(const SiteSet& sites, const PlanRequest& request) {
     out = plan_distinct(d.sites, reduced);
     order_distinct = out.order;
   } else {  // every site at one place: any order is a shortest one
-    const SolverInfo* solver = request.solver.empty() ? &default_solver() : find_solver(request.solver);
-    if (!solver) throw RequestError("solver", "unknown solver '" + request.solver + "' (see romie solvers)");
-    out.solver = solver->name;
+    out.solver = solver_of(request).name;
     out.objective = full.objective();
     out.metric = full.metric();
     out.units = full.units();

@@ -193,7 +193,7 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
   s.kind = CoordinateKind::Geographic;
   const auto& features = doc["features"];
   for (size_t i = 0; i < features.size(); ++i) {
-    const std::string field = "features[" + std::to_string(i) + "].geometry";
+    const std::string at = "features[" + std::to_string(i) + "]", field = at + ".geometry";
     const auto& f = features[i];
     if (!f.is_object() || !f.contains("geometry") || !f["geometry"].is_object())
       throw InputError(name, 0, field + ": missing geometry");
@@ -211,7 +211,6 @@ SiteSet parse_sites_geojson(const std::string& text, const std::string& name) {
     s.b.push_back(lon);
     s.line.push_back(0);
     // a feature's id (RFC 7946 3.2: a string or a number), or properties.id; properties.name
-    const std::string at = "features[" + std::to_string(i) + "]";
     const nlohmann::json* props = f.contains("properties") && f["properties"].is_object() ? &f["properties"] : nullptr;
     const nlohmann::json* id = f.contains("id") ? &f["id"] : props && props->contains("id") ? &(*props)["id"] : nullptr;
     std::string id_text;

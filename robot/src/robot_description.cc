@@ -158,15 +158,10 @@ RobotDescription build(const yaml::Document& doc) {
   yaml::reject_unknown_keys(doc, doc.root, {"urdf", "base_link", "body_friction", "wheels", "drive", "lidar", "auger"}, "");
   RobotDescription r;
   r.params_path = doc.path;
-  const std::string urdf_given = yaml::text(doc, doc.root, "urdf", "", true);
-  r.urdf_path = yaml::resolve_path(doc, urdf_given);
-  detail::UrdfTree tree;
-  try {
-    tree = detail::load_urdf_tree(r.urdf_path);
-  } catch (const InputError& e) {  // the URDF as a whole (missing, a folder): say who named it
-    if (e.where() != r.urdf_path || e.line() > 0) throw;
-    yaml::fail(doc, doc.root["urdf"], "urdf", urdf_given + ": " + e.message());
-  }
+  detail::UrdfTree tree = yaml::load_named(doc, "urdf", [&](const yaml::NamedFile& f) {
+    r.urdf_path = f.resolved;
+    return detail::load_urdf_tree(f.resolved);
+  });
   r.name = tree.robot_name;
   r.bodies = tree.bodies;
   const double body_friction = yaml::number(doc, doc.root, "body_friction", 0.5, 0, 10);

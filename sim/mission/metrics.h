@@ -55,8 +55,9 @@ struct Metrics {
     return std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.passed; });
   }
 
-  std::size_t sites_skipped() const;
-  std::size_t sites_not_reached() const;
+  std::size_t sites_with(SiteStatus status) const;
+  std::size_t sites_skipped() const { return sites_with(SiteStatus::Skipped); }
+  std::size_t sites_not_reached() const { return sites_with(SiteStatus::NotReached); }
   double real_time_factor() const { return wall_time_s > 0 ? time_to_complete_s / wall_time_s : 0.0; }
   nlohmann::json to_json() const;
 };

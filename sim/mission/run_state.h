@@ -45,7 +45,6 @@ struct RunState {
 
   double now_s() const { return physics ? physics->clock().now_s() : 0.0; }
   Eigen::Vector2d position() const { return physics->base_state().position.head<2>(); }
-  std::size_t sites_skipped() const;
 
   const Scenario& scenario;
   const std::uint64_t seed;

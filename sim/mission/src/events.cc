@@ -1,6 +1,6 @@
 #include "sim/mission/events.h"
 
-#include "sim/mission/rounding.h"
+#include "common/rounding.h"
 
 namespace romie::sim {
 

@@ -83,9 +83,10 @@ std::vector<Expectation> read_expectations(const yaml::Document& doc, const YAML
       yaml::fail(doc, it->first, key, "wall time is never gated (it depends on the machine); bound a simulated quantity");
     const std::string type = type_of(metric);
     if (type.empty()) {
-      std::string known;
-      for (const auto& [name, t] : expectable_metrics()) known += (known.empty() ? "" : ", ") + name;
-      yaml::fail(doc, it->first, excerpt(key), "no such metric to expect (known: " + known + ", sites)");
+      std::vector<std::string> known;
+      for (const auto& [name, t] : expectable_metrics()) known.push_back(name);
+      known.push_back("sites");
+      yaml::fail(doc, it->first, excerpt(key), "no such metric to expect (known: " + joined(known) + ")");
     }
     if (!value.IsMap() || value.size() == 0) yaml::fail(doc, value, key, "expected bounds: {eq: V}, {min: V}, {max: V} or {near: V, tol_pct: P}");
     yaml::reject_unknown_keys(doc, value, {"eq", "min", "max", "near", "tol_pct"}, key);

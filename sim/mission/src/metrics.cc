@@ -1,19 +1,13 @@
 #include "sim/mission/metrics.h"
 
-#include "sim/mission/rounding.h"
+#include <algorithm>
+
+#include "common/rounding.h"
 
 namespace romie::sim {
 
-std::size_t Metrics::sites_skipped() const {
-  std::size_t k = 0;
-  for (const SiteOutcome& s : sites) k += s.status == SiteStatus::Skipped;
-  return k;
-}
-
-std::size_t Metrics::sites_not_reached() const {
-  std::size_t k = 0;
-  for (const SiteOutcome& s : sites) k += s.status == SiteStatus::NotReached;
-  return k;
+std::size_t Metrics::sites_with(SiteStatus status) const {
+  return static_cast<std::size_t>(std::count_if(sites.begin(), sites.end(), [&](const SiteOutcome& s) { return s.status == status; }));
 }
 
 nlohmann::json Metrics::to_json() const {

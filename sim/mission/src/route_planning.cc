@@ -16,17 +16,23 @@ planner::PlanResult plan_for(const Scenario& s, const planner::SiteSet& sites, c
   }
 }
 
-}  // namespace
-
-RoutePlan plan_route(const Scenario& s, std::uint64_t seed) {
+// what every plan of the mission asks: the scenario's solver and learning setting, no bound
+planner::PlanRequest mission_request(const Scenario& s, std::uint64_t seed) {
   planner::PlanRequest req;
   req.solver = s.mission.solver;
-  req.spec.objective = s.mission.objective;
-  req.spec.metric = s.sites.geographic() ? planner::Metric::Geodesic : planner::Metric::Planar;
-  req.spec.start = s.mission.start_site;
   req.options.seed = seed;
   req.options.learning = s.mission.learning;
   req.lower_bound = false;
+  return req;
+}
+
+}  // namespace
+
+RoutePlan plan_route(const Scenario& s, std::uint64_t seed) {
+  planner::PlanRequest req = mission_request(s, seed);
+  req.spec.objective = s.mission.objective;
+  req.spec.metric = s.sites.geographic() ? planner::Metric::Geodesic : planner::Metric::Planar;
+  req.spec.start = s.mission.start_site;
   const planner::PlanResult r = plan_for(s, s.sites, req);
   RoutePlan p{r.order, r.length, r.solver, std::nullopt};
   if (r.learning) p.learning = planner::describe(*r.learning);
@@ -48,15 +54,11 @@ Replan replan_route(const Scenario& s, std::uint64_t seed, int replans, const Ei
   add(from);
   for (int site : remaining) add(s.sites_xy[site]);
   if (back) add(s.sites_xy[s.mission.start_site]);
-  planner::PlanRequest req;
-  req.solver = s.mission.solver;
+  planner::PlanRequest req = mission_request(s, seed + static_cast<std::uint64_t>(replans));
   req.spec.metric = planner::Metric::Planar;
   req.spec.start = 0;
   req.spec.objective = back ? planner::Objective::Path : planner::Objective::Open;
   if (back) req.spec.end = set.size() - 1;
-  req.options.seed = seed + static_cast<std::uint64_t>(replans);
-  req.options.learning = s.mission.learning;
-  req.lower_bound = false;
   const planner::PlanResult r = plan_for(s, set, req);
   Replan out;
   for (int k : r.order)

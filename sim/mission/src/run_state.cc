@@ -27,10 +27,4 @@ void RunState::start(double yaw) {
   last_xy = xy;
 }
 
-std::size_t RunState::sites_skipped() const {
-  std::size_t k = 0;
-  for (const SiteOutcome& r : sites) k += r.status == SiteStatus::Skipped;
-  return k;
-}
-
 }  // namespace romie::sim

@@ -16,27 +16,14 @@ namespace romie::sim {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-// a file the scenario names under `key`: loaded by `load`; an error about the file as a whole
-// (it cannot be opened, it is a folder) says where its name came from
-// (scenario.yaml:2: world: worlds/x.yaml: cannot open file)
+// the file the scenario names under `key`, loaded by `load` and recorded among its inputs
 template <class Load>
-auto load_named(const yaml::Document& doc, const std::string& key, Scenario* s, Load load) {
-  const std::string given = yaml::text(doc, doc.root, key, "", true);
-  const std::string resolved = yaml::resolve_path(doc, given);
-  try {
-    auto loaded = load(resolved);
-    s->inputs.push_back({key, given, resolved, sha256_of_file(resolved)});
+auto load_input(const yaml::Document& doc, const std::string& key, Scenario* s, Load load) {
+  return yaml::load_named(doc, key, [&](const yaml::NamedFile& f) {
+    auto loaded = load(f.resolved);
+    s->inputs.push_back({key, f.given, f.resolved, sha256_of_file(f.resolved)});
     return loaded;
-  } catch (const InputError& e) {
-    if (e.where() != resolved || e.line() > 0) throw;
-    yaml::fail(doc, doc.root[key], key, given + ": " + e.message());
-  }
+  });
 }
 
 // a run directory is out/<name>: a name that could leave it, or that no file system takes, is refused
@@ -63,10 +50,10 @@ Scenario load_scenario(const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
   s.name = yaml::text(doc, doc.root, "name", stem);
   check_name(doc, s.name);
-  s.world = load_named(doc, "world", &s, [](const std::string& p) { return load_world(p); });
-  s.robot = load_named(doc, "robot", &s, [](const std::string& p) { return robot::load_robot(p); });
+  s.world = load_input(doc, "world", &s, [](const std::string& p) { return load_world(p); });
+  s.robot = load_input(doc, "robot", &s, [](const std::string& p) { return robot::load_robot(p); });
   s.inputs.push_back({"robot_urdf", s.robot.urdf_path, s.robot.urdf_path, sha256_of_file(s.robot.urdf_path)});
-  s.sites = load_named(doc, "sites", &s, [](const std::string& p) { return planner::load_sites(p); });
+  s.sites = load_input(doc, "sites", &s, [](const std::string& p) { return planner::load_sites(p); });
   const std::string sites_path = s.inputs.back().resolved;
   // a mission drills each place once: a repeated site is a mistake in the file
   for (const auto& [first, again] : s.sites.duplicates)

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/mission/rounding.h"
+#include "common/rounding.h"
 
 namespace romie::sim {
 

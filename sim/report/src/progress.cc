@@ -10,7 +10,7 @@ ProgressLine::ProgressLine(std::string label, std::FILE* out, bool in_place)
 void ProgressLine::on_time(const RunState& state) {
   const double wall = seconds_since(start_), sim = state.now_s();
   const int total = static_cast<int>(state.scenario.sites_xy.size());
-  const int done = state.counters.drilled + static_cast<int>(state.sites_skipped());
+  const int done = static_cast<int>(state.sites.size());  // drilled or skipped (none is "not reached" before the end)
   // the wall time the remaining sites take at this run's pace so far
   char left[48] = "";
   if (done > 0) std::snprintf(left, sizeof left, ", about %.0f s left", wall / done * (total - done));

@@ -9,7 +9,7 @@
 
 #include "common/input_error.h"
 #include "sim/mission/mission.h"
-#include "sim/mission/rounding.h"
+#include "common/rounding.h"
 #include "sim/report/map_geojson.h"
 
 namespace romie::sim {

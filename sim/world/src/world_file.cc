@@ -151,14 +151,7 @@ WorldDescription load_world(const std::string& path) {
   }
   const YAML::Node sites = yaml::child(doc, doc.root, "sites", false);
   if (sites.IsDefined()) {
-    const std::string given = yaml::text(doc, doc.root, "sites", "");
-    planner::SiteSet s;
-    try {
-      s = planner::load_sites(yaml::resolve_path(doc, given));
-    } catch (const InputError& e) {  // the file as a whole: say the world named it
-      if (e.line() > 0 || e.where() != yaml::resolve_path(doc, given)) throw;
-      yaml::fail(doc, sites, "sites", given + ": " + e.message());
-    }
+    const planner::SiteSet s = yaml::load_named(doc, "sites", [](const yaml::NamedFile& f) { return planner::load_sites(f.resolved); });
     if (s.geographic() && !w.origin) yaml::fail(doc, sites, "sites", "lat/lon sites need the world's `origin`");
     for (int i = 0; i < s.size(); ++i) w.keep_out.push_back(s.geographic() ? w.to_local(s.a[i], s.b[i]) : Eigen::Vector2d(s.a[i], s.b[i]));
   }

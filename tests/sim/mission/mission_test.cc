@@ -26,19 +26,20 @@ nlohmann::json without_wall_times(const Metrics& metrics) {
   return m;
 }
 
-// the scenario's own expectations held; the failed ones listed
-std::string failed_expectations(const RunRecord& r) {
-  std::string out;
+// the run had expectations from its scenario and met them all (else the ones it missed)
+::testing::AssertionResult met_its_expectations(const RunRecord& r) {
+  if (r.metrics.verdicts.empty()) return ::testing::AssertionFailure() << "the scenario has no expectations";
+  std::string missed;
   for (const Verdict& v : r.metrics.verdicts)
-    if (!v.passed) out += v.name + ": expected " + v.expected + ", got " + v.actual + "\n";
-  return out;
+    if (!v.passed) missed += v.name + ": expected " + v.expected + ", got " + v.actual + "\n";
+  if (!missed.empty()) return ::testing::AssertionFailure() << missed;
+  return ::testing::AssertionSuccess();
 }
 
 TEST(Mission, ABlockedSiteIsSkippedWithItsReasonAndTheRestDrilled) {
   const Scenario s = load_scenario(kScenarios + "/blocked-site.yaml");
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_FALSE(r.metrics.verdicts.empty());
-  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
+  EXPECT_TRUE(met_its_expectations(r));
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 5);
   EXPECT_EQ(r.metrics.sites_skipped(), 1);
@@ -84,8 +85,7 @@ TEST(Mission, SameScenarioAndSeedGiveIdenticalRuns) {
 TEST(Mission, GoesRoundAWall) {
   const Scenario s = load_scenario(kScenarios + "/wall-detour.yaml");
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_FALSE(r.metrics.verdicts.empty());
-  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
+  EXPECT_TRUE(met_its_expectations(r));
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 2);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -198,8 +198,7 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
 TEST(MissionLong, Ity20OpenDrillsEverySite) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-open.yaml");
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_FALSE(r.metrics.verdicts.empty());
-  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
+  EXPECT_TRUE(met_its_expectations(r));
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 20);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -211,8 +210,7 @@ TEST(MissionLong, Ity20OpenDrillsEverySite) {
 TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/ity-20-boulders.yaml");
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_FALSE(r.metrics.verdicts.empty());
-  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
+  EXPECT_TRUE(met_its_expectations(r));
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 20);
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -222,8 +220,7 @@ TEST(MissionLong, Ity20BouldersDrillsEverySiteWithoutCollision) {
 TEST(MissionLong, DenseBoulderFieldWithoutCollision) {
   const Scenario s = load_scenario(kScenarios + "/boulder-field.yaml");
   const RunRecord r = run_mission(s, s.seed);
-  EXPECT_FALSE(r.metrics.verdicts.empty());
-  EXPECT_TRUE(r.metrics.expectations_met()) << failed_expectations(r);
+  EXPECT_TRUE(met_its_expectations(r));
   EXPECT_TRUE(r.completed);
   EXPECT_EQ(r.metrics.drill_stops, 7);
   EXPECT_EQ(r.metrics.collisions, 0);

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace romie::sim {
+namespace romie {
 
 // v to the nearest 1/per: dividing by a whole number gives the double nearest the decimal, so it
 // prints as one (94.329, not 94.32900000000001)
@@ -17,4 +17,4 @@ inline double to_mm(double metres) { return rounded(metres, 1e3); }
 inline double to_ms(double seconds) { return rounded(seconds, 1e3); }
 inline double to_1e7_deg(double degrees) { return rounded(degrees, 1e7); }
 
-}  // namespace romie::sim
+}  // namespace romie
