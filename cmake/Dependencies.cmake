@@ -1,6 +1,10 @@
 # Every external dependency is found here, once, and exposed as an imported target.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# JUnit XML of romie check, written and read back (pugixml's own CMake package)
+find_package(pugixml REQUIRED CONFIG)
+# polygons for site grids: containment, holes, validity (Boost.Geometry, header-only)
+find_package(Boost 1.74 REQUIRED)
 # SHA-256 of a run's inputs (OpenSSL's libcrypto)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 

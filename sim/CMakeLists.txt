@@ -50,12 +50,15 @@ target_link_libraries(romie_sim_mission
   PRIVATE yaml-cpp)
 
 add_library(romie_sim_report
-  report/src/progress.cc
+  report/src/check_result.cc
+  report/src/junit.cc
   report/src/map_geojson.cc
+  report/src/progress.cc
+  report/src/records_diff.cc
   report/src/run_directory.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)
-target_link_libraries(romie_sim_report PUBLIC romie::sim_mission)
+target_link_libraries(romie_sim_report PUBLIC romie::sim_mission PRIVATE pugixml::pugixml)
 
 add_library(romie_sim INTERFACE)
 add_library(romie::sim ALIAS romie_sim)

@@ -53,5 +53,7 @@ Command add_solvers_command(CLI::App& app);
 Command add_world_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_bench_physics_command(CLI::App& app);
+Command add_check_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace romie::tools

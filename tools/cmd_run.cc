@@ -73,7 +73,7 @@ int run_scenario(const RunArgs& a) {
   // a scenario with expectations passes or fails by them (a capped run may be what it expects);
   // one without, by whether the mission completed
   for (const sim::Verdict& v : run.metrics.verdicts)
-    std::cerr << "romie run: " << (v.passed ? "pass" : "FAIL") << " " << v.name << ": expected " << v.expected << ", got " << v.actual << "\n";
+    std::cerr << "romie run: " << sim::verdict_line(v) << "\n";
   std::cout << run.metrics.to_json().dump() << std::endl;
   if (!scenario.expectations.empty()) return run.metrics.expectations_met() ? 0 : 1;
   return run.completed ? 0 : 1;

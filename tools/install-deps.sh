@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkgconf
   libgeographiclib-dev liblemon-dev libglpk-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libeigen3-dev
   libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev liboctomap-dev
-  libgtest-dev libbenchmark-dev libssl-dev
+  libgtest-dev libbenchmark-dev libssl-dev libpugixml-dev libboost-dev
   clang-14 libfuzzer-14-dev
 )
 missing=()

@@ -26,13 +26,16 @@ struct Expectation {
   std::string cause;           // ... and, when skipped, its cause (enclosed, boxed_in, goal_blocked, stuck, timeout); "" any
   bool every_other_site = false;  // sites.others: every site no other site expectation names
   int line = 0;                // the scenario file's line, for messages
+  bool must_fail = false;      // the gate's own test: this bound must not hold (`must_fail: true`)
 };
 
 struct Verdict {
   std::string name;      // as in JUnit: the metric or site.K
-  bool passed = false;
+  bool passed = false;   // the bound held
   std::string expected;  // "== 5", "<= 0", "within 2 % of 12873", "skipped (enclosed)"
   std::string actual;    // what the run gave
+  bool must_fail = false;  // a bound the run must not meet (a scenario that tests the gate)
+  bool ok() const { return passed != must_fail; }
 };
 
 // the metrics an expectation may bound, with their JSON types: "number", "integer", "bool", "text"
@@ -42,5 +45,9 @@ const std::vector<std::pair<std::string, std::string>>& expectable_metrics();
 std::vector<Verdict> judge(const std::vector<Expectation>& expectations, const nlohmann::json& metrics);
 
 nlohmann::json to_json(const Verdict& v);
+// "pass drill_stops: expected == 5, got 5"; "FAIL collisions: ..."; a must_fail bound that did not
+// hold: "pass collisions: expected to fail <= 0, got 6"
+std::string verdict_line(const Verdict& v);
+Verdict verdict_from_json(const nlohmann::json& j);  // of to_json's object; throws nlohmann's errors
 
 }  // namespace romie::sim

@@ -51,8 +51,9 @@ struct Metrics {
   WallTimes wall_breakdown;
   std::vector<Verdict> verdicts;  // the scenario's expectations judged on this run (none: it has none)
 
+  // every bound held, and every must_fail bound did not
   bool expectations_met() const {
-    return std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.passed; });
+    return std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.ok(); });
   }
 
   std::size_t sites_with(SiteStatus status) const;

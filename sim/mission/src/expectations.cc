@@ -93,6 +93,7 @@ std::vector<Verdict> judge(const std::vector<Expectation>& expectations, const n
       v.expected += (v.expected.empty() ? "" : " and ") + describe(b);
       v.passed = v.passed && holds(b, actual);
     }
+    v.must_fail = e.must_fail;
     v.actual = actual.is_null() ? "null" : shown(actual.is_number_float() ? nlohmann::json(std::round(actual.get<double>() * 1e4) / 1e4) : actual);
     out.push_back(v);
   }
@@ -100,7 +101,23 @@ std::vector<Verdict> judge(const std::vector<Expectation>& expectations, const n
 }
 
 nlohmann::json to_json(const Verdict& v) {
-  return {{"name", v.name}, {"passed", v.passed}, {"expected", v.expected}, {"actual", v.actual}};
+  nlohmann::json j = {{"name", v.name}, {"passed", v.passed}, {"expected", v.expected}, {"actual", v.actual}};
+  if (v.must_fail) j["must_fail"] = true;
+  return j;
+}
+
+std::string verdict_line(const Verdict& v) {
+  return std::string(v.ok() ? "pass " : "FAIL ") + v.name + ": expected " + (v.must_fail ? "to fail " : "") + v.expected + ", got " + v.actual;
+}
+
+Verdict verdict_from_json(const nlohmann::json& j) {
+  Verdict v;
+  v.name = j.at("name").get<std::string>();
+  v.passed = j.at("passed").get<bool>();
+  v.expected = j.at("expected").get<std::string>();
+  v.actual = j.at("actual").get<std::string>();
+  v.must_fail = j.value("must_fail", false);
+  return v;
 }
 
 }  // namespace romie::sim

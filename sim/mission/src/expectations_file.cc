@@ -89,13 +89,14 @@ std::vector<Expectation> read_expectations(const yaml::Document& doc, const YAML
       yaml::fail(doc, it->first, excerpt(key), "no such metric to expect (known: " + joined(known) + ")");
     }
     if (!value.IsMap() || value.size() == 0) yaml::fail(doc, value, key, "expected bounds: {eq: V}, {min: V}, {max: V} or {near: V, tol_pct: P}");
-    yaml::reject_unknown_keys(doc, value, {"eq", "min", "max", "near", "tol_pct"}, key);
+    yaml::reject_unknown_keys(doc, value, {"eq", "min", "max", "near", "tol_pct", "must_fail"}, key);
     Expectation e;
     e.name = metric;
     e.line = yaml::line_of(it->first);
     for (const char* op : {"eq", "min", "max", "near"})
       if (value[op].IsDefined()) e.bounds.push_back(read_bound(doc, value, key, op, type));
     if (e.bounds.empty()) yaml::fail(doc, value, key, "expected eq, min, max or near");
+    e.must_fail = yaml::boolean(doc, value, key + ".must_fail", false);
     if (value["tol_pct"].IsDefined() && !value["near"].IsDefined()) yaml::fail(doc, value["tol_pct"], key + ".tol_pct", "goes with near");
     out.push_back(e);
   }

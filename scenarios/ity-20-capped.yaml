@@ -1,0 +1,21 @@
+# The 20 Ity sites on the open field with a simulated-time cap of one hour, far short of the
+# 3.6 hours the mission needs: the run must end at the cap and say so (completed: false,
+# end_reason time_cap, the sites it did not get to marked not_reached), not pass as done.
+name: ity-20-capped
+world: ../worlds/ity-open.yaml
+robot: ../robot/romie.yaml
+sites: ../data/ity/ity_20.csv
+seed: 1
+planner: {objective: open, start_site: 0}
+mission:
+  drill_time_s: 120
+  time_cap_s: 3600
+# measured 2026-12-23 (seed 1): 6 drilled, 14 not reached, ended at the cap (3600 s), no
+# collision, 3357 m driven; bounds with a stated margin
+expect:
+  completed: {eq: false}
+  end_reason: {eq: time_cap}
+  sim_time_s: {eq: 3600}
+  drill_stops: {min: 5, max: 7}
+  sites_not_reached: {min: 13, max: 15}
+  collisions: {max: 0}
