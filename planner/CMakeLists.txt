@@ -21,6 +21,7 @@ add_library(romie_planner
   src/plan.cc
   src/problem.cc
   src/registry.cc
+  src/site_grid.cc
   src/sites.cc
   src/solve_context.cc
   src/tours/neighbours.cc
@@ -35,10 +36,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Release build (GCC) vectorises them
   set_property(SOURCE src/learning/q_learning.cc APPEND PROPERTY COMPILE_OPTIONS "-Wno-pass-failed")
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports a false -Wmaybe-uninitialized inside Boost.Geometry's rescale policy once
+  # is_valid and within are inlined (the factor is set on every path that reads it)
+  set_source_files_properties(src/site_grid.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(romie_planner
   PUBLIC romie::common GeographicLib::GeographicLib
-  PRIVATE LEMON::lemon nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE LEMON::lemon nlohmann_json::nlohmann_json Threads::Threads Boost::headers)
 if(ROMIE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a false -Wmaybe-uninitialized inside LEMON's containers when instrumented
   set_source_files_properties(src/construction/christofides.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

@@ -42,6 +42,7 @@ add_library(romie_sim_mission
   mission/src/scenario_file.cc
   mission/src/scheduler.cc
   mission/src/site_checks.cc
+  mission/src/site_grid_file.cc
   mission/src/site_outcome.cc
 )
 add_library(romie::sim_mission ALIAS romie_sim_mission)

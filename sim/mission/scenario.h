@@ -23,7 +23,7 @@ namespace romie::sim {
 
 // a file a run read, as its record names it
 struct InputFile {
-  std::string role;      // scenario, world, robot, robot_urdf, sites
+  std::string role;      // scenario, world, robot, robot_urdf, sites, sites_polygon, sites_keep_out
   std::string path;      // as given (on the command line, or as the scenario writes it)
   std::string resolved;  // the path that was opened
   std::string sha256;    // of its contents
@@ -36,6 +36,7 @@ struct Scenario {
   robot::RobotDescription robot;
   planner::SiteSet sites;
   std::vector<Eigen::Vector2d> sites_xy;    // local metres in the world's frame
+  bool sites_from_grid = false;             // generated from a polygon (the run directory keeps them: sites.csv)
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> world_seed;  // set: every generated field reseeded from it
   MissionSettings mission;

@@ -31,6 +31,10 @@ RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const s
                            const std::vector<RunObserver*>& observers = {}, const std::string& where = "--out",
                            const std::atomic<bool>* interrupt = nullptr);
 
+// sites.csv's text, written when the sites were generated from a polygon: id, lat, lon (or x, y),
+// readable as a site file (romie plan, a scenario's sites:)
+std::string sites_csv(const planner::SiteSet& sites);
+
 // trajectory.csv's text
 std::string trajectory_csv(const Scenario& scenario, const RunRecord& run);
 

@@ -9,6 +9,7 @@
 #include "planner/solver.h"
 #include "sim/mission/scenario.h"
 #include "sim/mission/src/expectations_file.h"
+#include "sim/mission/src/site_grid_file.h"
 #include "sim/navigation/controller.h"
 #include "sim/navigation/local_planner.h"
 
@@ -53,8 +54,16 @@ Scenario load_scenario(const std::string& path) {
   s.world = load_input(doc, "world", &s, [](const std::string& p) { return load_world(p); });
   s.robot = load_input(doc, "robot", &s, [](const std::string& p) { return robot::load_robot(p); });
   s.inputs.push_back({"robot_urdf", s.robot.urdf_path, s.robot.urdf_path, sha256_of_file(s.robot.urdf_path)});
-  s.sites = load_input(doc, "sites", &s, [](const std::string& p) { return planner::load_sites(p); });
-  const std::string sites_path = s.inputs.back().resolved;
+  // a site file, or a field to grid ({polygon, spacing_m, ...}: the study's grid-based selection)
+  std::string sites_path;
+  const YAML::Node sites_node = yaml::child(doc, doc.root, "sites", true);
+  if (sites_node.IsMap()) {
+    s.sites = read_site_grid(doc, sites_node, &s, &sites_path);
+    s.sites_from_grid = true;
+  } else {
+    s.sites = load_input(doc, "sites", &s, [](const std::string& p) { return planner::load_sites(p); });
+    sites_path = s.inputs.back().resolved;
+  }
   // a mission drills each place once: a repeated site is a mistake in the file
   for (const auto& [first, again] : s.sites.duplicates)
     throw InputError(sites_path, s.sites.line[again], "site " + std::to_string(again) + " repeats site " + std::to_string(first) +

@@ -54,6 +54,18 @@ std::string trajectory_csv(const Scenario& s, const RunRecord& run) {
   return out.str();
 }
 
+std::string sites_csv(const planner::SiteSet& sites) {
+  std::ostringstream out;
+  out << "id," << (sites.geographic() ? "lat,lon" : "x,y") << "\n";
+  char line[128];
+  for (int i = 0; i < sites.size(); ++i) {
+    if (sites.geographic()) std::snprintf(line, sizeof line, ",%.7f,%.7f\n", to_1e7_deg(sites.a[i]), to_1e7_deg(sites.b[i]));
+    else std::snprintf(line, sizeof line, ",%.3f,%.3f\n", to_mm(sites.a[i]), to_mm(sites.b[i]));
+    out << sites.label(i) << line;
+  }
+  return out.str();
+}
+
 void check_run_directory(const std::string& dir, const std::string& where) {
   std::error_code ec;
   const fs::path d(dir);
@@ -82,6 +94,7 @@ void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, 
     write(partial / "trajectory.csv", trajectory_csv(s, run), where);
     write(partial / map_file_name(s.world, "route"), route_geojson(s, run).dump() + "\n", where);
     write(partial / map_file_name(s.world, "obstacles"), obstacles_geojson(s.world, run.obstacles).dump() + "\n", where);
+    if (s.sites_from_grid) write(partial / "sites.csv", sites_csv(s.sites), where);
     write(partial / "metrics.json", run.metrics.to_json().dump(2) + "\n", where);
     // the earlier run steps aside, the new one takes its name, then the earlier one goes
     if (fs::exists(d, ec)) fs::rename(d, old);
