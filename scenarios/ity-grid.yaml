@@ -10,18 +10,18 @@ sites:
   spacing_m: 60
   orientation_deg: 20
   keep_out:
-    - lat_lon: [[6.8724886, -8.1048996], [6.8724434, -8.1044472], [6.8728956, -8.104402], [6.8729408, -8.1048544]]
+    - lat_lon: [[6.8725597, -8.105159], [6.8725959, -8.1047791], [6.8729215, -8.1047972], [6.8729396, -8.1051409]]
 seed: 1
 planner: {objective: open, start_site: 0}
 mission:
   drill_time_s: 60
   time_cap_s: 10000
-# measured 2026-12-23 (seed 1): 21 grid sites (24 cells' centres inside the block, one in the
-# core yard and two in the pit left out), all drilled in 2574 s, no collision, 1220 m driven of
-# 1225 m planned; bounds with a stated margin
+# measured 2026-12-23 (seed 1): 20 grid sites (22 cells' centres inside the block; the core
+# yard's hole and the pit leave one out each), all drilled in 2470 s, no collision, 1185 m driven of
+# 1190 m planned; bounds with a stated margin
 expect:
-  sites_total: {eq: 21}
-  drill_stops: {eq: 21}
+  sites_total: {eq: 20}
+  drill_stops: {eq: 20}
   collisions: {max: 0}
-  time_to_complete_s: {near: 2574, tol_pct: 5}
+  time_to_complete_s: {near: 2470, tol_pct: 5}
   driven_over_planned: {max: 1.05}
