@@ -13,6 +13,7 @@ add_executable(romie_tests
   planner/problem_test.cc
   planner/row_leaders_test.cc
   planner/row_max_test.cc
+  planner/site_grid_test.cc
   planner/sites_test.cc
   planner/solvers_test.cc
   planner/subtour_bound_test.cc
@@ -24,19 +25,22 @@ add_executable(romie_tests
   sim/mission/leg_test.cc
   sim/mission/mission_test.cc
   sim/mission/observer_test.cc
+  sim/mission/site_grid_scenario_test.cc
   sim/navigation/grid_planner_test.cc
   sim/navigation/path_follower_test.cc
   sim/navigation/turn_guard_test.cc
   sim/perception/lidar_test.cc
   sim/perception/occupancy_map_test.cc
+  sim/report/check_report_test.cc
   sim/report/progress_test.cc
   sim/report/run_directory_test.cc
   sim/world/physics_world_test.cc
   sim/world/world_file_test.cc
+  tools/check_cli_test.cc
   tools/cli_test.cc
 )
 target_include_directories(romie_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools octomap::octomap GTest::gtest_main)
+target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools octomap::octomap pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(romie_tests PRIVATE
   ROMIE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ROMIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -53,3 +57,12 @@ set_tests_properties(BenchLearningStep.PrintsItsFigures PROPERTIES
   PASS_REGULAR_EXPRESSION "Training/ity_20/Q_LEARNING/2500.*budget_per_step=.*per_step=.*GreedyChoiceAlone/20.*per_step="
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
   TIMEOUT 60)
+
+# the scenario suite's fast part, each scenario judged by `romie check` as CI judges it (label
+# `scenario`: ctest -L scenario); the whole suite is `romie check scenarios/`
+foreach(name blocked-site wall-detour corridor enclosed-site one-ring-lidar boulder-field ity-grid ity-20-capped)
+  add_test(NAME scenario.${name}
+    COMMAND romie check ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --jobs 1
+            --out ${CMAKE_BINARY_DIR}/scenario-checks/${name} --junit ${CMAKE_BINARY_DIR}/scenario-checks/${name}.xml)
+  set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()

@@ -75,6 +75,7 @@ TEST(Expectations, AScenarioBlockThatCouldNeverBeJudgedIsAnError) {
       {"  sites:\n    1: {status: skipped, cause: lost}\n", "expect.sites.1.cause: expected goal_blocked", 7},
       {"  sites:\n    one: drilled\n", "expected a site index", 7},
       {"  sites:\n    0: drilled\n    0: skipped\n", "repeats the key of line 7", 8},
+      {"  collisions: {max: 0, must_fail: maybe}\n", "expect.collisions.must_fail", 6},
   };
   for (const Case& c : cases) {
     try {
@@ -88,6 +89,21 @@ TEST(Expectations, AScenarioBlockThatCouldNeverBeJudgedIsAnError) {
   const Scenario fine = load_scenario(dir.write("ok.yaml", head + "  drill_stops: {min: 1, max: 2}\n  sites: {others: drilled}\n"));
   ASSERT_EQ(fine.expectations.size(), 2u);
   EXPECT_EQ(fine.expectations[0].bounds.size(), 2u);
+}
+
+TEST(Expectations, AMustFailBoundPassesOnlyWhenItDoesNotHold) {
+  Expectation e = bound("collisions", Bound::Op::Max, 0);
+  e.must_fail = true;
+  const Verdict caught = judge({e}, {{"collisions", 6}})[0];
+  EXPECT_FALSE(caught.passed);  // the bound itself did not hold ...
+  EXPECT_TRUE(caught.ok());     // ... which is what the scenario expects
+  EXPECT_EQ(verdict_line(caught), "pass collisions: expected to fail <= 0, got 6");
+  const Verdict missed = judge({e}, {{"collisions", 0}})[0];
+  EXPECT_FALSE(missed.ok());
+  EXPECT_EQ(verdict_line(missed), "FAIL collisions: expected to fail <= 0, got 0");
+  // it survives metrics.json and check.json
+  EXPECT_TRUE(verdict_from_json(to_json(caught)).must_fail);
+  EXPECT_FALSE(verdict_from_json(to_json(judge({bound("collisions", Bound::Op::Max, 0)}, {{"collisions", 0}})[0])).must_fail);
 }
 
 }  // namespace
