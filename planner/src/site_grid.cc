@@ -4,6 +4,9 @@
 #include <cstdio>
 
 #include <GeographicLib/LocalCartesian.hpp>
+// without it, Boost 1.74 rescales coordinates to integers for robustness and overflows them on
+// far-apart vertices (UBSan, found by fuzz_polygon); later Boost versions made this the default
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include <boost/geometry.hpp>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +24,8 @@ using Polygon = bg::model::polygon<Point>;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr long kMaxSites = 100000;
+constexpr std::size_t kMaxVertices = 10000;  // per polygon
+constexpr double kMaxWork = 5e8;             // grid cells x vertices tested: a second or two
 
 [[noreturn]] void fail(const FieldPolygon& p, const std::string& message) {
   throw InputError(p.where, p.line, (p.what.empty() ? "" : p.what + ": ") + message);
@@ -71,6 +76,9 @@ class GridFrame {
 
 void check_vertices(const FieldPolygon& p) {
   if (p.rings.empty()) fail(p, "has no boundary");
+  std::size_t total = 0;
+  for (const auto& ring : p.rings) total += ring.size();
+  if (total > kMaxVertices) fail(p, "has " + std::to_string(total) + " vertices; at most " + std::to_string(kMaxVertices) + " (simplify it)");
   for (std::size_t r = 0; r < p.rings.size(); ++r) {
     const std::string ring = r == 0 ? "its boundary" : "hole " + std::to_string(r);
     if (p.rings[r].size() < 3) fail(p, ring + " has " + std::to_string(p.rings[r].size()) + " vertices; a polygon needs at least 3");
@@ -83,6 +91,12 @@ void check_vertices(const FieldPolygon& p) {
       if (p.kind == CoordinateKind::Planar && (std::abs(v[0]) > 1e7 || std::abs(v[1]) > 1e7)) fail(p, at + " is over 10,000 km from the origin");
     }
   }
+}
+
+std::vector<const FieldPolygon*> polygons_of(const FieldPolygon& field, const std::vector<FieldPolygon>& keep_outs) {
+  std::vector<const FieldPolygon*> all = {&field};
+  for (const FieldPolygon& k : keep_outs) all.push_back(&k);
+  return all;
 }
 
 std::string metres(double v) {
@@ -113,6 +127,11 @@ SiteSet grid_sites(const FieldPolygon& field, const std::vector<FieldPolygon>& k
   const double s = grid.spacing_m, u0 = box.min_corner().x(), w0 = box.min_corner().y();
   const double cols = std::floor((box.max_corner().x() - u0) / s) + 1, rows = std::floor((box.max_corner().y() - w0) / s) + 1;
   if (cols * rows > 4.0 * kMaxSites) fail(field, "grid spacing " + metres(s) + " m gives over " + std::to_string(kMaxSites) + " sites; take a wider one");
+  double vertices = 0;
+  for (const FieldPolygon* p : polygons_of(field, keep_outs))
+    for (const auto& ring : p->rings) vertices += static_cast<double>(ring.size());
+  if (cols * rows * vertices > kMaxWork)
+    fail(field, "grid spacing " + metres(s) + " m over " + metres(vertices) + " polygon vertices is too much work; widen the spacing or simplify the polygons");
 
   SiteSet out;
   out.source = field.where;

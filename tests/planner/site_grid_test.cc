@@ -134,6 +134,13 @@ TEST(SiteGrid, WhatIsNotAPolygonIsRefusedWithItsReason) {
   EXPECT_NE(message(planar({kSquare100}), {0, 0}).find("spacing"), std::string::npos);
   EXPECT_NE(message(planar({kSquare100}), {NAN, 0}).find("spacing"), std::string::npos);
   EXPECT_NE(message(planar({{{0, 0}, {1e6, 0}, {1e6, 1e6}, {0, 1e6}}}), {1, 0}).find("over 100000 sites"), std::string::npos);
+  // a hole reaching 500 km out of its field (found by fuzz_polygon: Boost's integer rescaling
+  // overflowed on it)
+  FieldPolygon far = planar({});
+  far.kind = CoordinateKind::Geographic;
+  far.rings = {{{6.8724886, -8.1068902}, {6.8721269, -8.1042663}, {6.8744783, -8.1039948}, {6.8749304, -8.1066188}},
+               {{6.8733026, -8.1058045}, {5.8733026, -8.1052616}, {6.8738452, -3.1052616}, {6.8738452, -8.1058045}}};
+  EXPECT_NE(message(far).find("not a valid polygon"), std::string::npos) << message(far);
   FieldPolygon geo = planar({kSquare100});
   geo.kind = CoordinateKind::Geographic;
   EXPECT_NE(message(geo).find("not a latitude"), std::string::npos);
