@@ -53,6 +53,7 @@ int dry_run(const sim::Scenario& scenario, std::uint64_t seed, const std::string
 }
 
 int run_scenario(const RunArgs& a) {
+  catch_stop_signals();  // from the start: a stop while the scenario loads still ends in a record
   const sim::Scenario scenario = sim::load_scenario(a.scenario);
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   const std::string out = a.out.empty() ? "out/" + scenario.name : a.out;
@@ -66,7 +67,6 @@ int run_scenario(const RunArgs& a) {
   sim::ProgressLine progress("romie run " + scenario.name, stderr, terminal);
   std::vector<sim::RunObserver*> observers;
   if (!a.quiet) observers.push_back(&progress);
-  catch_stop_signals();
   const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers, "--out", &interrupted);
   progress.finish();
   if (!a.no_render && !a.quiet) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";

@@ -19,7 +19,7 @@ enum class CheckStatus {
   Failed,    // an expectation did not hold, or --repeat found two runs that differ
   BadInput,  // the scenario could not run: its files are bad input (romie run exited 2)
   Crashed,   // the child died by a signal, exited 3 or left no readable record
-  NotRun,    // interrupted before it started, or (romie merge) no shard's results hold it
+  NotRun,    // interrupted (before it started or while it ran), or (romie merge) no shard's results hold it
 };
 const char* to_string(CheckStatus s);  // passed, failed, bad_input, crashed, not_run
 

@@ -191,8 +191,8 @@ pid_t find_run(const std::string& needle) {
   return -1;
 }
 
-TEST(CliCheck, AChildThatCrashesIsThatScenariosErrorAndTheOthersStillRun) {
-  TempDir dir;
+// runs the check of wall-detour and ity-20-open and sends `sig` to ity-20-open's child once it runs
+Result check_with_signal_to_child(const TempDir& dir, int sig) {
   scenario(dir, "wall-detour");
   scenario(dir, "ity-20-open");  // about a minute: long enough to be found running
   Result r;
@@ -202,9 +202,22 @@ TEST(CliCheck, AChildThatCrashesIsThatScenariosErrorAndTheOthersStillRun) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     child = find_run(dir.path("out") + "/ity-20-open");
   }
-  ASSERT_GT(child, 0);
-  kill(child, SIGSEGV);
+  EXPECT_GT(child, 0);
+  // wait until it catches SIGTERM (SigCgt's bit 15), or the signal might come before romie run's handler
+  for (int i = 0; i < 200 && child > 0; ++i) {
+    const std::string status = read_file("/proc/" + std::to_string(child) + "/status");
+    const std::size_t at = status.find("SigCgt:");
+    if (at != std::string::npos && (std::stoull(status.substr(at + 7), nullptr, 16) >> (SIGTERM - 1) & 1)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (child > 0) kill(child, sig);
   check.join();
+  return r;
+}
+
+TEST(CliCheck, AChildThatCrashesIsThatScenariosErrorAndTheOthersStillRun) {
+  TempDir dir;
+  const Result r = check_with_signal_to_child(dir, SIGSEGV);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS  wall-detour"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ERROR ity-20-open            crashed: romie run killed by signal 11"), std::string::npos) << r.out;
@@ -212,6 +225,14 @@ TEST(CliCheck, AChildThatCrashesIsThatScenariosErrorAndTheOthersStillRun) {
   const std::vector<std::string> cases = testcases(dir.path("j.xml"));
   ASSERT_FALSE(cases.empty());
   EXPECT_EQ(cases[0].rfind("ity-20-open/run: error romie run killed by signal 11", 0), 0u) << cases[0];
+}
+
+TEST(CliCheck, AChildStoppedBySigtermDidNotRunRatherThanFail) {
+  TempDir dir;
+  const Result r = check_with_signal_to_child(dir, SIGTERM);  // as a CI job's timeout stops it
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.out.find("ERROR ity-20-open            not_run: interrupted (SIGINT or SIGTERM) at simulated t "), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir.path("out/ity-20-open/metrics.json")));  // the run directory says how far it got
 }
 
 }  // namespace

@@ -58,6 +58,12 @@ void read_run_directory(const std::string& dir, ScenarioResult* r) {
   }
   r->status = std::all_of(r->verdicts.begin(), r->verdicts.end(), [](const Verdict& v) { return v.ok(); }) ? CheckStatus::Passed
                                                                                                               : CheckStatus::Failed;
+  // stopped by SIGINT or SIGTERM (a CI job's timeout): it did not run to its end, so its
+  // expectations say nothing
+  if (m.value("end_reason", "") == "interrupted") {
+    r->status = CheckStatus::NotRun;
+    r->error = "interrupted (SIGINT or SIGTERM) at simulated t " + m["sim_time_s"].dump() + " s";
+  }
 }
 
 nlohmann::json to_json(const ScenarioResult& r) {
