@@ -199,7 +199,7 @@ std::vector<FieldPolygon> load_polygons_geojson(const std::string& path) {
   const nlohmann::json j = nlohmann::json::parse(read_text_file(path), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, 0, "not a GeoJSON object");
   std::vector<FieldPolygon> out;
-  const std::string type = j.value("type", "");
+  const std::string type = j.contains("type") && j["type"].is_string() ? j["type"].get<std::string>() : "";
   if (type == "FeatureCollection") {
     if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, 0, "features: expected an array");
     for (std::size_t k = 0; k < j["features"].size(); ++k) {

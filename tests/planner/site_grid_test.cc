@@ -167,6 +167,8 @@ TEST(SiteGrid, GeoJsonPolygonsAreReadAsLonLat) {
     EXPECT_NE(std::string(e.what()).find("coordinates[0][1]: expected a position"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_polygons_geojson(dir.write("none.geojson", R"({"type": "FeatureCollection", "features": []})")), InputError);
+  // a type that is not a text (found by fuzz_polygon: it escaped as a JSON type error)
+  EXPECT_THROW(load_polygons_geojson(dir.write("typed.geojson", R"({"type": 7})")), InputError);
 }
 
 }  // namespace

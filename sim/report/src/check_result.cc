@@ -60,7 +60,7 @@ void read_run_directory(const std::string& dir, ScenarioResult* r) {
                                                                                                               : CheckStatus::Failed;
   // stopped by SIGINT or SIGTERM (a CI job's timeout): it did not run to its end, so its
   // expectations say nothing
-  if (m.value("end_reason", "") == "interrupted") {
+  if (m.contains("end_reason") && m["end_reason"] == "interrupted") {
     r->status = CheckStatus::NotRun;
     r->error = "interrupted (SIGINT or SIGTERM) at simulated t " + m["sim_time_s"].dump() + " s";
   }
