@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The sanitizer half of CI: the unit tests built with clang-14, AddressSanitizer and UBSan
 # (build-san/, shared with the fuzz targets), run by ctest without the whole-mission tests
-# (MissionLong.*), then every fuzz target for SECONDS (default 30) as a regression check.
+# (MissionLong.*) and the scenario suite's runs (label scenario: the same code as the mission
+# tests, at several times the cost), then every fuzz target for SECONDS (default 30) as a regression check.
 # Usage: tools/run-sanitized.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROMIE_FUZZ=ON >/dev/null
 cmake --build build-san -j2
-(cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' --output-on-failure)
+(cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
 bash tools/fuzz.sh "${1:-30}"

@@ -1,6 +1,6 @@
 // romie check and romie merge as CI runs them: a process per scenario, a line each and the
 // totals, exit codes, JUnit read back, shards that merge into the unsharded result, --repeat,
-// and a child that crashes.
+// and a child that is killed.
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -217,14 +217,15 @@ Result check_with_signal_to_child(const TempDir& dir, int sig) {
 
 TEST(CliCheck, AChildThatCrashesIsThatScenariosErrorAndTheOthersStillRun) {
   TempDir dir;
-  const Result r = check_with_signal_to_child(dir, SIGSEGV);
+  // SIGKILL, as the kernel's OOM killer ends a run: no handler (ASan's catches SIGSEGV) changes it
+  const Result r = check_with_signal_to_child(dir, SIGKILL);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS  wall-detour"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("ERROR ity-20-open            crashed: romie run killed by signal 11"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ERROR ity-20-open            crashed: romie run killed by signal 9"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 passed, 0 failed, 1 error"), std::string::npos) << r.out;
   const std::vector<std::string> cases = testcases(dir.path("j.xml"));
   ASSERT_FALSE(cases.empty());
-  EXPECT_EQ(cases[0].rfind("ity-20-open/run: error romie run killed by signal 11", 0), 0u) << cases[0];
+  EXPECT_EQ(cases[0].rfind("ity-20-open/run: error romie run killed by signal 9", 0), 0u) << cases[0];
 }
 
 TEST(CliCheck, AChildStoppedBySigtermDidNotRunRatherThanFail) {

@@ -7,7 +7,13 @@ namespace romie::sim {
 
 namespace {
 
-std::string shown(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+// as a person writes it: 886, not 886.0
+std::string shown(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float() && std::abs(v.get<double>()) < 1e15 && v.get<double>() == std::floor(v.get<double>()))
+    return nlohmann::json(static_cast<long long>(v.get<double>())).dump();
+  return v.dump();
+}
 
 std::string describe(const Bound& b) {
   switch (b.op) {
