@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
-# clang-14 and libFuzzer build the fuzz targets (tools/fuzz.sh). The rendering libraries (OSMesa,
-# libpng) join this list with the issue that first uses them.
+# clang-14 and libFuzzer build the fuzz targets (tools/fuzz.sh); OSMesa, EGL and libpng draw the
+# frames (sim/render); pugixml writes JUnit; Boost.Geometry grids polygons.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkgconf
   libgeographiclib-dev liblemon-dev libglpk-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libeigen3-dev
   libbullet-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev liboctomap-dev
   libgtest-dev libbenchmark-dev libssl-dev libpugixml-dev libboost-dev
+  libosmesa6-dev libegl-dev libpng-dev
   clang-14 libfuzzer-14-dev
 )
 missing=()
