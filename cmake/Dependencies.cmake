@@ -59,8 +59,12 @@ target_link_libraries(romie_dep_octomap INTERFACE ${OCTOMAP_LIBRARIES})
 add_library(octomap::octomap ALIAS romie_dep_octomap)
 
 # Rendering (sim/render): OSMesa (the default backend) and EGL on Mesa's surfaceless platform,
-# both llvmpipe; libpng for the frames. Without either GL library the build has no renderer.
+# both llvmpipe; libpng for the frames, FreeType and DejaVu Sans for their text. Without either GL
+# library the build has no backend, and a run asked for frames says so.
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_path(GL_HEADERS_DIR GL/gl.h REQUIRED)
+find_file(ROMIE_FRAME_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
 find_library(OSMESA_LIBRARY OSMesa)
 find_path(EGL_INCLUDE_DIR EGL/egl.h)
@@ -73,5 +77,5 @@ if(EGL_INCLUDE_DIR AND EGL_LIBRARY)
   set(ROMIE_RENDER ON)
 endif()
 if(NOT ROMIE_RENDER)
-  message(WARNING "neither OSMesa (libosmesa6-dev) nor EGL (libegl-dev) found: building without rendering (no frames)")
+  message(WARNING "neither OSMesa (libosmesa6-dev) nor EGL (libegl-dev) found: building without a GL backend (runs write no frames)")
 endif()

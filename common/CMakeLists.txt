@@ -9,6 +9,7 @@ add_custom_target(romie_version_source
 
 add_library(romie_common
   src/atomic_file.cc
+  src/base64.cc
   src/file_digest.cc
   src/text_file.cc
   src/yaml_reader.cc

@@ -50,41 +50,47 @@ target_link_libraries(romie_sim_mission
   PUBLIC romie::sim_world romie::sim_perception romie::sim_navigation romie::planner nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
 
-# render: off-screen frames of a run (OSMesa / EGL surfaceless), when either was found
-if(ROMIE_RENDER)
-  add_library(romie_sim_render
-    render/src/backend_choice.cc
-    render/src/gl_context.cc
-    render/src/png_file.cc
-    render/src/top_down.cc
-  )
-  add_library(romie::sim_render ALIAS romie_sim_render)
-  target_link_libraries(romie_sim_render PUBLIC romie::sim_mission PRIVATE PNG::PNG)
-  if(OSMESA_INCLUDE_DIR AND OSMESA_LIBRARY)
-    target_sources(romie_sim_render PRIVATE render/src/osmesa_context.cc)
-    target_compile_definitions(romie_sim_render PRIVATE ROMIE_HAVE_OSMESA)
-    target_include_directories(romie_sim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
-    target_link_libraries(romie_sim_render PRIVATE ${OSMESA_LIBRARY})
-  endif()
-  if(EGL_INCLUDE_DIR AND EGL_LIBRARY)
-    target_sources(romie_sim_render PRIVATE render/src/egl_context.cc)
-    target_compile_definitions(romie_sim_render PRIVATE ROMIE_HAVE_EGL)
-    target_include_directories(romie_sim_render SYSTEM PRIVATE ${EGL_INCLUDE_DIR})
-    target_link_libraries(romie_sim_render PRIVATE ${EGL_LIBRARY})
-  endif()
+# render: off-screen frames of a run; its GL backends (OSMesa, EGL surfaceless) where found
+add_library(romie_sim_render
+  render/src/backend_choice.cc
+  render/src/gl_context.cc
+  render/src/png_file.cc
+  render/src/scene.cc
+  render/src/text.cc
+  render/src/top_down.cc
+)
+add_library(romie::sim_render ALIAS romie_sim_render)
+target_include_directories(romie_sim_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(romie_sim_render PUBLIC Eigen3::Eigen PRIVATE PNG::PNG Freetype::Freetype)
+target_compile_definitions(romie_sim_render PRIVATE ROMIE_FRAME_FONT="${ROMIE_FRAME_FONT}")
+if(OSMESA_INCLUDE_DIR AND OSMESA_LIBRARY)
+  target_sources(romie_sim_render PRIVATE render/src/osmesa_context.cc)
+  target_compile_definitions(romie_sim_render PRIVATE ROMIE_HAVE_OSMESA)
+  target_include_directories(romie_sim_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+  target_link_libraries(romie_sim_render PRIVATE ${OSMESA_LIBRARY})
+endif()
+if(EGL_INCLUDE_DIR AND EGL_LIBRARY)
+  target_sources(romie_sim_render PRIVATE render/src/egl_context.cc)
+  target_compile_definitions(romie_sim_render PRIVATE ROMIE_HAVE_EGL)
+  target_include_directories(romie_sim_render SYSTEM PRIVATE ${EGL_INCLUDE_DIR})
+  target_link_libraries(romie_sim_render PRIVATE ${EGL_LIBRARY})
 endif()
 
 add_library(romie_sim_report
   report/src/check_result.cc
+  report/src/frames.cc
+  report/src/html_report.cc
   report/src/junit.cc
   report/src/map_geojson.cc
   report/src/progress.cc
   report/src/records_diff.cc
   report/src/run_directory.cc
+  report/src/scene_file.cc
+  report/src/svg_plot.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)
-target_link_libraries(romie_sim_report PUBLIC romie::sim_mission PRIVATE pugixml::pugixml)
+target_link_libraries(romie_sim_report PUBLIC romie::sim_mission romie::sim_render PRIVATE pugixml::pugixml)
 
 add_library(romie_sim INTERFACE)
 add_library(romie::sim ALIAS romie_sim)
-target_link_libraries(romie_sim INTERFACE romie::sim_world romie::sim_perception romie::sim_navigation romie::sim_mission romie::sim_report)
+target_link_libraries(romie_sim INTERFACE romie::sim_world romie::sim_perception romie::sim_navigation romie::sim_mission romie::sim_render romie::sim_report)

@@ -39,9 +39,8 @@ add_executable(romie_tests
   tools/check_cli_test.cc
   tools/cli_test.cc
 )
-if(ROMIE_RENDER)
-  target_sources(romie_tests PRIVATE sim/render/top_down_test.cc)
-  target_link_libraries(romie_tests PRIVATE romie::sim_render)
+if(ROMIE_RENDER)  # the frames' tests need a GL backend
+  target_sources(romie_tests PRIVATE sim/render/top_down_test.cc tools/render_cli_test.cc)
 endif()
 target_include_directories(romie_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(romie_tests PRIVATE romie::planner romie::robot romie::sim romie_tools octomap::octomap pugixml::pugixml GTest::gtest_main)

@@ -3,13 +3,16 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 
+#include "common/input_error.h"
 #include "sim/mission/scenario.h"
+#include "sim/render/gl_context.h"
 #include "sim/mission/site_checks.h"
 #include "sim/report/progress.h"
 #include "sim/report/run_directory.h"
@@ -20,7 +23,7 @@ namespace romie::tools {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out;
+  std::string scenario, out, gl;
   std::optional<std::uint64_t> seed;
   bool no_render = false, quiet = false, dry_run = false;
 };
@@ -52,6 +55,26 @@ int dry_run(const sim::Scenario& scenario, std::uint64_t seed, const std::string
   return 0;
 }
 
+// the GL backend for the frames: --gl, or the first this build has; "" with --no-render. A build
+// without any says so (asked for one by name, it is an error: never a silent fallback)
+std::string gl_backend(const RunArgs& a) {
+  if (a.no_render) {
+    if (!a.gl.empty()) throw InputError("--gl", 0, "goes without --no-render");
+    return "";
+  }
+  const std::vector<std::string> have = sim::gl_backends();
+  if (!a.gl.empty()) {
+    if (std::find(have.begin(), have.end(), a.gl) == have.end())
+      throw InputError("--gl", 0, "this build has no " + a.gl + " backend (it has: " + (have.empty() ? "none" : joined(have)) + ")");
+    return a.gl;
+  }
+  if (have.empty()) {
+    std::cerr << "romie run: this build has no GL backend (OSMesa or EGL were not found when it was configured); no frames\n";
+    return "";
+  }
+  return have.front();
+}
+
 int run_scenario(const RunArgs& a) {
   catch_stop_signals();  // from the start: a stop while the scenario loads still ends in a record
   const sim::Scenario scenario = sim::load_scenario(a.scenario);
@@ -67,9 +90,8 @@ int run_scenario(const RunArgs& a) {
   sim::ProgressLine progress("romie run " + scenario.name, stderr, terminal);
   std::vector<sim::RunObserver*> observers;
   if (!a.quiet) observers.push_back(&progress);
-  const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers, "--out", &interrupted);
+  const sim::RunRecord run = sim::run_to_directory(scenario, seed, out, observers, "--out", &interrupted, gl_backend(a));
   progress.finish();
-  if (!a.no_render && !a.quiet) std::cerr << "romie run: no renderer yet (OSMesa frames come with a later issue); no frames written\n";
   // a scenario with expectations passes or fails by them (a capped run may be what it expects);
   // one without, by whether the mission completed
   for (const sim::Verdict& v : run.metrics.verdicts)
@@ -88,6 +110,7 @@ Command add_run_command(CLI::App& app) {
   r->add_option("--out", a->out, "run directory (default: out/<scenario name>); an earlier run there is replaced");
   r->add_option("--seed", a->seed, "random seed (default: the scenario's)")->check(kSeed);
   r->add_flag("--no-render", a->no_render, "write no rendered frames");
+  r->add_option("--gl", a->gl, "GL backend for the frames: osmesa (the default) or egl (Mesa's surfaceless EGL)")->check(CLI::IsMember({"osmesa", "egl"}));
   r->add_flag("--quiet", a->quiet, "no progress and no warnings on stderr");
   r->add_flag("--dry-run", a->dry_run, "check the scenario, place the obstacles, report sites against them, print what would run");
   return {r, [a] { return run_scenario(*a); }};

@@ -29,7 +29,8 @@ struct Metrics {
   std::vector<InputFile> inputs;
   std::string command;               // romie run SCENARIO --seed N
   std::string version, build_type;   // of romie
-  std::string renderer = "none";     // no frames yet
+  std::string renderer = "none";     // the GL backend that drew the frames: osmesa, egl, or none
+  std::string gl_renderer;           // its GL_RENDERER ("llvmpipe (LLVM 15.0.6, 256 bits)"); empty with none
   std::uint64_t seed = 0;
   std::optional<std::uint64_t> world_seed;
   bool completed = false;

@@ -14,6 +14,7 @@
 #include "robot/robot_description.h"
 #include "sim/mission/expectations.h"
 #include "sim/mission/mission_settings.h"
+#include "sim/mission/snapshot_settings.h"
 #include "sim/navigation/navigation_settings.h"
 #include "sim/perception/mapping_settings.h"
 #include "sim/world/physics_settings.h"
@@ -44,6 +45,7 @@ struct Scenario {
   MappingSettings mapping;
   NavigationSettings navigation;
   std::vector<Expectation> expectations;    // expect: what the run must come to
+  SnapshotSettings snapshots;               // snapshots: when frames are taken, by which cameras
 };
 
 // parse a scenario file and everything it names; throws InputError naming file, line and key

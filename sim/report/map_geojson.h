@@ -22,6 +22,10 @@ nlohmann::json route_geojson(const Scenario& scenario, const RunRecord& run);
 // 32-gons of their footprint radius; properties id, name, shape, height_m, world_line
 nlohmann::json obstacles_geojson(const WorldDescription& world, const std::vector<Obstacle>& obstacles);
 
+// an obstacle's footprint outline in local metres, counterclockwise and closed: a box's rotated
+// rectangle, a 32-gon of a cylinder's or sphere's footprint radius
+std::vector<Eigen::Vector2d> footprint_outline(const Obstacle& o);
+
 // the file name of a map in a run directory: "route" -> route.geojson, or route_local.json on a
 // planar world
 std::string map_file_name(const WorldDescription& world, const std::string& stem);

@@ -1,6 +1,6 @@
 // A run directory (formats in docs/run-directory.md): metrics.json, events.jsonl, trajectory.csv,
 // route.geojson and obstacles.geojson (route_local.json and obstacles_local.json on a planar
-// world). Written whole into a temporary directory beside it and renamed into place, so a killed
+// world), scene.json, and frames/ when it was rendered. Written whole into a temporary directory beside it and renamed into place, so a killed
 // run never leaves a directory that looks complete and a rerun keeps no file of an earlier one.
 // The one way a scenario is run into a directory (romie run, and romie check to come).
 #pragma once
@@ -13,23 +13,26 @@
 #include "sim/mission/observer.h"
 #include "sim/mission/run_record.h"
 #include "sim/mission/scenario.h"
+#include "sim/render/gl_context.h"
 
 namespace romie::sim {
 
-// write `run` as the directory `dir`, replacing an earlier run directory there; throws
-// InputError naming `where` (the option that named it) when it cannot, or when `dir` exists and
-// is not a run directory (it is never emptied)
-void write_run(const std::string& dir, const Scenario& scenario, const RunRecord& run, const std::string& where = "--out");
+// write `run` as the directory `dir`, replacing an earlier run directory there, with its frames
+// (the scenario's snapshots) when `gl` is given; throws InputError naming `where` (the option that
+// named it) when it cannot, or when `dir` exists and is not a run directory (it is never emptied)
+void write_run(const std::string& dir, const Scenario& scenario, const RunRecord& run, const std::string& where = "--out",
+               GlContext* gl = nullptr);
 
 // throws InputError naming `where` unless `dir` can become a run directory: checked before a run,
 // not after hours of it
 void check_run_directory(const std::string& dir, const std::string& where = "--out");
 
 // run the scenario with `seed` and the observers, then write its directory (see run_mission for
-// `interrupt`)
+// `interrupt`); `gl_backend` ("osmesa", "egl"; "" for no frames) is started before the run, so a
+// backend that cannot start fails before hours of physics, not after
 RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const std::string& dir,
                            const std::vector<RunObserver*>& observers = {}, const std::string& where = "--out",
-                           const std::atomic<bool>* interrupt = nullptr);
+                           const std::atomic<bool>* interrupt = nullptr, const std::string& gl_backend = "");
 
 // sites.csv's text, written when the sites were generated from a polygon: id, lat, lon (or x, y),
 // readable as a site file (romie plan, a scenario's sites:)

@@ -39,7 +39,7 @@ nlohmann::json Metrics::to_json() const {
       {"inputs", inputs_json},
       {"command", command},
       {"romie", {{"version", version}, {"build_type", build_type}}},
-      {"renderer", renderer},
+      {"renderer", {{"backend", renderer}, {"gl_renderer", gl_renderer.empty() ? nlohmann::json(nullptr) : nlohmann::json(gl_renderer)}}},
       {"seed", seed},
       {"world_seed", world_seed ? nlohmann::json(*world_seed) : nlohmann::json(nullptr)},
       {"completed", completed},

@@ -39,11 +39,36 @@ void check_name(const yaml::Document& doc, const std::string& name) {
   yaml::fail(doc, doc.root["name"], "name", "'" + excerpt(name) + "' is not a run name: " + rule);
 }
 
+void read_snapshots(const yaml::Document& doc, const YAML::Node& node, SnapshotSettings* out) {
+  yaml::reject_unknown_keys(doc, node, {"cameras", "width", "height", "start", "drills", "skips", "collisions", "end", "every_s"}, "snapshots");
+  SnapshotSettings& s = *out;
+  if (node["cameras"].IsDefined()) {
+    s.cameras = yaml::texts(doc, node, "snapshots.cameras", true);
+    for (const std::string& c : s.cameras)
+      if (std::find(camera_names().begin(), camera_names().end(), c) == camera_names().end())
+        yaml::fail(doc, node["cameras"], "snapshots.cameras", "unknown camera '" + excerpt(c) + "' (known: " + joined(camera_names()) + ")");
+  }
+  s.width = static_cast<int>(yaml::integer(doc, node, "snapshots.width", s.width, 64, 7680));
+  s.height = static_cast<int>(yaml::integer(doc, node, "snapshots.height", s.height, 64, 4320));
+  s.start = yaml::boolean(doc, node, "snapshots.start", s.start);
+  s.drills = static_cast<int>(yaml::integer(doc, node, "snapshots.drills", s.drills, 0, 100000));
+  s.skips = yaml::boolean(doc, node, "snapshots.skips", s.skips);
+  s.collisions = yaml::boolean(doc, node, "snapshots.collisions", s.collisions);
+  s.end = yaml::boolean(doc, node, "snapshots.end", s.end);
+  s.every_s = yaml::number(doc, node, "snapshots.every_s", s.every_s, 0, 1e7);
+  if (s.every_s > 0 && s.every_s < 1) yaml::fail(doc, node["every_s"], "snapshots.every_s", "must be 0 (none) or at least 1 s");
+}
+
 }  // namespace
+
+const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names = {"overview", "follow"};
+  return names;
+}
 
 Scenario load_scenario(const std::string& path) {
   const yaml::Document doc = yaml::load(path);
-  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation", "expect"}, "");
+  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation", "expect", "snapshots"}, "");
   Scenario s;
   s.path = path;
   s.inputs.push_back({"scenario", path, path, sha256_of_file(path)});
@@ -163,6 +188,8 @@ Scenario load_scenario(const std::string& path) {
   }
   const YAML::Node expect = yaml::child(doc, doc.root, "expect", false);
   if (expect.IsDefined()) s.expectations = read_expectations(doc, expect);
+  const YAML::Node snaps = yaml::child(doc, doc.root, "snapshots", false);
+  if (snaps.IsDefined()) read_snapshots(doc, snaps, &s.snapshots);
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace romie::sim {
 
@@ -9,7 +10,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void colour(const GlFunctions& gl, palette::Rgb c, std::uint8_t a = 255) { gl.glColor4ub(c.r, c.g, c.b, a); }
+void colour(const GlFunctions& gl, Rgb8 c, std::uint8_t a = 255) { gl.glColor4ub(c.r, c.g, c.b, a); }
 
 // a filled disc of `r` metres, at least `min_px` pixels
 void disc(const GlFunctions& gl, const Eigen::Vector2d& c, double r, int segments = 24) {
@@ -47,54 +48,119 @@ double grid_step(double width_m) {
   return 10 * decade;
 }
 
-// what each site was at time t
-palette::Rgb site_colour(const RunRecord& run, int site, double t) {
-  for (const SiteOutcome& o : run.sites) {
-    if (o.site != site) continue;
-    if (o.status == SiteStatus::NotReached) return o.time_s <= t ? palette::kNotReached : palette::kPending;
-    if (o.time_s > t) return palette::kPending;
-    return o.status == SiteStatus::Drilled ? palette::kDrilled : palette::kSkipped;
-  }
-  return palette::kPending;
-}
-
 }  // namespace
 
 double grid_step_m(const TopDownView& view) { return grid_step(view.width_m); }
+
+namespace palette {
+Rgb8 of_status(const std::string& status) {
+  if (status == "drilled") return kDrilled;
+  if (status == "skipped") return kSkipped;
+  if (status == "not_reached") return kNotReached;
+  return kToDo;
+}
+}  // namespace palette
 
 Eigen::Vector2d TopDownView::pixel(const Eigen::Vector2d& p) const {
   const double mpp = metres_per_px();
   return {(p.x() - centre.x()) / mpp + width_px / 2.0, height_px / 2.0 - (p.y() - centre.y()) / mpp};
 }
 
-TopDownView overview_view(const Scenario& s, const RunRecord& run, int width_px, int height_px) {
+TopDownView overview_view(const Scene& scene, int width_px, int height_px) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e18), hi = -lo;
-  for (const Eigen::Vector2d& p : s.sites_xy) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  for (const TrajectorySample& t : run.trajectory) lo = lo.cwiseMin(Eigen::Vector2d(t.x, t.y)), hi = hi.cwiseMax(Eigen::Vector2d(t.x, t.y));
+  for (const SceneSite& p : scene.sites) lo = lo.cwiseMin(p.xy), hi = hi.cwiseMax(p.xy);
+  for (const SceneSample& t : scene.trajectory) lo = lo.cwiseMin(Eigen::Vector2d(t.x, t.y)), hi = hi.cwiseMax(Eigen::Vector2d(t.x, t.y));
+  if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
   TopDownView v;
   v.width_px = width_px, v.height_px = height_px;
   v.centre = (lo + hi) / 2;
-  const Eigen::Vector2d span = (hi - lo).cwiseMax(Eigen::Vector2d(20, 20)) * 1.12;  // a margin round the outermost site
+  const Eigen::Vector2d span = (hi - lo).cwiseMax(Eigen::Vector2d(20, 20)) * 1.15;  // a margin round the outermost site
   v.width_m = std::max(span.x(), span.y() * width_px / height_px);
   return v;
 }
 
-TopDownView follow_view(const RunRecord& run, double t, int width_px, int height_px) {
-  const TrajectorySample p = pose_at(run, t);
+TopDownView follow_view(const Scene& scene, double t, int width_px, int height_px) {
+  const SceneSample p = scene.pose_at(t);
   TopDownView v;
+  v.camera = "follow";
   v.width_px = width_px, v.height_px = height_px;
   v.centre = {p.x, p.y};
   v.width_m = 60;
   return v;
 }
 
-TrajectorySample pose_at(const RunRecord& run, double t) {
-  if (run.trajectory.empty()) return {0, 0, 0, 0, 0};
-  const auto it = std::upper_bound(run.trajectory.begin(), run.trajectory.end(), t, [](double x, const TrajectorySample& s) { return x < s.t; });
-  return it == run.trajectory.begin() ? run.trajectory.front() : *(it - 1);
+namespace {
+
+// a site's disc: a metre, or 7 pixels where a metre is less
+double site_radius_m(const TopDownView& v) { return std::max(1.0, 7 * v.metres_per_px()); }
+
+std::string clock_text(double t) {
+  const long s = static_cast<long>(t);
+  char out[64];
+  std::snprintf(out, sizeof out, "t = %ld:%02ld:%02ld (%.0f s simulated)", s / 3600, s / 60 % 60, s % 60, t);
+  return out;
 }
 
-Image render_top_down(GlContext& ctx, const Scenario& s, const RunRecord& run, double t, const TopDownView& v) {
+std::string metres_text(double m) {
+  char out[32];
+  if (m >= 1000) std::snprintf(out, sizeof out, "%g km", m / 1000);
+  else std::snprintf(out, sizeof out, "%g m", m);
+  return out;
+}
+
+// caption, site labels, legend and scale bar, drawn into the read-back image
+void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, const std::string& title) {
+  const int small = std::max(11, v.height_px / 60), big = std::max(13, v.height_px / 45);
+  const TextPainter label(frame_font(), small), caption(frame_font(), big);
+  // site labels beside their discs, on a pale patch so lines under them do not hide them
+  const double r_px = site_radius_m(v) / v.metres_per_px();
+  for (const SceneSite& s : scene.sites) {
+    const Eigen::Vector2d p = v.pixel(s.xy);
+    const int x = static_cast<int>(p.x() + r_px + 3), base = static_cast<int>(p.y() + small / 2.5);
+    if (p.x() < -50 || p.y() < -20 || p.x() > v.width_px + 50 || p.y() > v.height_px + 20) continue;
+    fill_rect(img, x - 2, base - small, x + label.width(s.label) + 2, base + small / 4 + 1, palette::kPanel, 170);
+    label.draw(img, x, base, s.label, palette::kText);
+  }
+  // caption: what, when, how far along
+  int drilled = 0, skipped = 0;
+  for (std::size_t i = 0; i < scene.sites.size(); ++i) {
+    const std::string st = scene.status_at(static_cast<int>(i), t);
+    drilled += st == "drilled", skipped += st == "skipped";
+  }
+  const std::string line1 = (title.empty() ? scene.name : title) + " - " + v.camera + " view";
+  const std::string line2 = clock_text(t) + "   " + std::to_string(drilled) + " of " + std::to_string(scene.sites.size()) + " drilled, " +
+                            std::to_string(skipped) + " skipped";
+  const int pad = big / 2, w = std::max(caption.width(line1), label.width(line2)) + 2 * pad;
+  fill_rect(img, 0, 0, w, pad * 2 + big + small + pad, palette::kPanel, 225);
+  caption.draw(img, pad, pad + big, line1, palette::kText);
+  label.draw(img, pad, pad + big + small + pad / 2, line2, palette::kText);
+  // legend, bottom left
+  const std::vector<std::pair<Rgb8, std::string>> keys = {{palette::kToDo, "site to do"},        {palette::kDrilled, "drilled"},
+                                                          {palette::kSkipped, "skipped"},        {palette::kNotReached, "not reached"},
+                                                          {palette::kRobot, "robot"},            {palette::kObstacle, "obstacle"},
+                                                          {palette::kPlanned, "planned (dashed)"}, {palette::kDriven, "driven"}};
+  int lw = 0;
+  for (const auto& k : keys) lw = std::max(lw, label.width(k.second));
+  const int row = small + 6, lh = row * static_cast<int>(keys.size()) + pad, top = v.height_px - lh - pad;
+  fill_rect(img, pad, top, pad + lw + 3 * small + pad, top + lh, palette::kPanel, 225);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const int y = top + pad / 2 + static_cast<int>(k) * row;
+    fill_rect(img, pad + 4, y + 2, pad + 4 + small, y + small - 1, palette::kDriven);
+    fill_rect(img, pad + 5, y + 3, pad + 3 + small, y + small - 2, keys[k].first);
+    label.draw(img, pad + 8 + small + 4, y + small - 2, keys[k].second, palette::kText);
+  }
+  // scale bar, bottom right: one grid step
+  const double step = grid_step_m(v);
+  const int bar = static_cast<int>(step / v.metres_per_px()), bx1 = v.width_px - 2 * pad, bx0 = bx1 - bar, by = v.height_px - 2 * pad;
+  const std::string text = metres_text(step) + " (grid)";
+  fill_rect(img, bx0 - pad, by - small - 2 * pad, bx1 + pad, by + pad, palette::kPanel, 225);
+  fill_rect(img, bx0, by - 3, bx1, by + 1, palette::kDriven);
+  label.draw(img, bx0 + (bar - label.width(text)) / 2, by - 6, text, palette::kText);
+}
+
+}  // namespace
+
+Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDownView& v, const std::string& title) {
   const GlFunctions& gl = ctx.gl();
   ctx.begin_frame(v.width_px, v.height_px);
   colour(gl, palette::kGround);
@@ -123,22 +189,27 @@ Image render_top_down(GlContext& ctx, const Scenario& s, const RunRecord& run, d
 
   // obstacles at their true size, but never under a pixel
   colour(gl, palette::kObstacle);
-  for (const Obstacle& o : run.obstacles) {
-    const Eigen::Vector2d c = o.centre.head<2>();
-    if (o.shape == ShapeKind::Box && std::max(o.size.x(), o.size.y()) > 2 * mpp)
-      box(gl, c, o.size.x() / 2, o.size.y() / 2, o.yaw, GL_QUADS);
-    else
-      disc(gl, c, std::max(o.footprint_radius(), 0.75 * mpp), 12);
+  for (const std::vector<Eigen::Vector2d>& outline : scene.obstacles) {
+    Eigen::Vector2d lo = outline[0], hi = outline[0], c = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : outline) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), c += p;
+    c /= static_cast<double>(outline.size());
+    if ((hi - lo).maxCoeff() < 2 * mpp) {  // under two pixels: a dot that stays visible
+      disc(gl, c, 0.9 * mpp, 8);
+      continue;
+    }
+    gl.glBegin(GL_POLYGON);  // footprints are convex (rectangles, circles' polygons)
+    for (const Eigen::Vector2d& p : outline) gl.glVertex2d(p.x(), p.y());
+    gl.glEnd();
   }
 
   // the planned route (the first plan), dashed
-  if (!run.planned_order.empty()) {
+  if (!scene.planned_order.empty()) {
     colour(gl, palette::kPlanned);
     gl.glLineWidth(2);
     gl.glEnable(GL_LINE_STIPPLE);
     gl.glLineStipple(3, 0xF0F0);
     gl.glBegin(GL_LINE_STRIP);
-    for (int k : run.planned_order) gl.glVertex2d(s.sites_xy[k].x(), s.sites_xy[k].y());
+    for (int k : scene.planned_order) gl.glVertex2d(scene.sites[k].xy.x(), scene.sites[k].xy.y());
     gl.glEnd();
     gl.glDisable(GL_LINE_STIPPLE);
   }
@@ -147,27 +218,36 @@ Image render_top_down(GlContext& ctx, const Scenario& s, const RunRecord& run, d
   colour(gl, palette::kDriven);
   gl.glLineWidth(2);
   gl.glBegin(GL_LINE_STRIP);
-  for (const TrajectorySample& p : run.trajectory) {
+  for (const SceneSample& p : scene.trajectory) {
     if (p.t > t) break;
     gl.glVertex2d(p.x, p.y);
   }
   gl.glEnd();
 
   // sites: a disc in the colour of what it was at t, with a dark ring
-  const double site_r = std::max(1.0, 7 * mpp);
-  for (int i = 0; i < static_cast<int>(s.sites_xy.size()); ++i) {
-    colour(gl, site_colour(run, i, t));
-    disc(gl, s.sites_xy[i], site_r);
+  const double site_r = site_radius_m(v);
+  for (int i = 0; i < static_cast<int>(scene.sites.size()); ++i) {
+    const Eigen::Vector2d& c = scene.sites[i].xy;
+    const std::string status = scene.status_at(i, t);
+    colour(gl, palette::of_status(status));
+    disc(gl, c, site_r);
     colour(gl, palette::kDriven);
     gl.glLineWidth(1.5);
-    ring(gl, s.sites_xy[i], site_r);
+    ring(gl, c, site_r);
+    if (status == "skipped") {  // a cross: told apart from drilled without colour
+      const double d = site_r * 0.55;
+      gl.glLineWidth(2);
+      gl.glBegin(GL_LINES);
+      gl.glVertex2d(c.x() - d, c.y() - d), gl.glVertex2d(c.x() + d, c.y() + d);
+      gl.glVertex2d(c.x() - d, c.y() + d), gl.glVertex2d(c.x() + d, c.y() - d);
+      gl.glEnd();
+    }
   }
 
   // the robot: its footprint (at least 14 px long) with a white nose towards its heading
-  const TrajectorySample pose = pose_at(run, t);
-  const robot::Footprint& f = s.robot.footprint;
-  const double scale = std::max(1.0, 14 * mpp / std::max(0.1, f.front - f.rear));
-  const double hx = (f.front - f.rear) / 2 * scale, hy = std::max(f.left, -f.right) * scale;
+  const SceneSample pose = scene.pose_at(t);
+  const double scale = std::max(1.0, 14 * mpp / std::max(0.1, scene.front - scene.rear));
+  const double hx = (scene.front - scene.rear) / 2 * scale, hy = scene.half_width * scale;
   const Eigen::Vector2d at(pose.x, pose.y);
   colour(gl, palette::kRobot);
   box(gl, at, hx, hy, pose.yaw, GL_QUADS);
@@ -179,7 +259,9 @@ Image render_top_down(GlContext& ctx, const Scenario& s, const RunRecord& run, d
   gl.glVertex2d((at + ahead * hx * 0.3 - side * hy * 0.6).x(), (at + ahead * hx * 0.3 - side * hy * 0.6).y());
   gl.glEnd();
   gl.glFinish();
-  return ctx.read_frame();
+  Image img = ctx.read_frame();
+  annotate(img, scene, t, v, title);
+  return img;
 }
 
 }  // namespace romie::sim

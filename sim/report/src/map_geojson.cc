@@ -25,8 +25,12 @@ nlohmann::json collection(const WorldDescription& w, nlohmann::json features) {
   return fc;
 }
 
-// the footprint's outline, counterclockwise and closed (RFC 7946 3.1.6)
-std::vector<Eigen::Vector2d> outline(const Obstacle& o) {
+const char* shape_name(ShapeKind s) { return s == ShapeKind::Box ? "box" : s == ShapeKind::Cylinder ? "cylinder" : "sphere"; }
+
+}  // namespace
+
+// counterclockwise and closed, as RFC 7946 3.1.6 has polygon rings
+std::vector<Eigen::Vector2d> footprint_outline(const Obstacle& o) {
   std::vector<Eigen::Vector2d> ring;
   const Eigen::Vector2d c = o.centre.head<2>();
   if (o.shape == ShapeKind::Box) {
@@ -40,10 +44,6 @@ std::vector<Eigen::Vector2d> outline(const Obstacle& o) {
   ring.push_back(ring.front());
   return ring;
 }
-
-const char* shape_name(ShapeKind s) { return s == ShapeKind::Box ? "box" : s == ShapeKind::Cylinder ? "cylinder" : "sphere"; }
-
-}  // namespace
 
 std::string map_file_name(const WorldDescription& world, const std::string& stem) {
   return stem + (world.origin ? ".geojson" : "_local.json");
@@ -82,7 +82,7 @@ nlohmann::json obstacles_geojson(const WorldDescription& w, const std::vector<Ob
   nlohmann::json features = nlohmann::json::array();
   for (const Obstacle& o : obstacles) {
     nlohmann::json ring = nlohmann::json::array();
-    for (const Eigen::Vector2d& p : outline(o)) ring.push_back(position(w, p));
+    for (const Eigen::Vector2d& p : footprint_outline(o)) ring.push_back(position(w, p));
     features.push_back(feature({{"type", "Polygon"}, {"coordinates", {ring}}},
                                {{"id", o.id}, {"name", o.name}, {"shape", shape_name(o.shape)}, {"height_m", to_mm(o.top())},
                                 {"world_line", o.line}}));

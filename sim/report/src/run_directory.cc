@@ -10,7 +10,10 @@
 #include "common/input_error.h"
 #include "sim/mission/mission.h"
 #include "common/rounding.h"
+#include "sim/report/frames.h"
+#include "sim/report/html_report.h"
 #include "sim/report/map_geojson.h"
+#include "sim/report/scene_file.h"
 
 namespace romie::sim {
 
@@ -78,7 +81,7 @@ void check_run_directory(const std::string& dir, const std::string& where) {
   if (access(parent.c_str(), W_OK) != 0) throw InputError(where, 0, "cannot write in " + parent.string());
 }
 
-void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where) {
+void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where, GlContext* gl) {
   check_run_directory(dir, where);
   const fs::path d = fs::path(dir).lexically_normal();
   const std::string tag = "." + d.filename().string() + "." + std::to_string(getpid());
@@ -95,7 +98,13 @@ void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, 
     write(partial / map_file_name(s.world, "route"), route_geojson(s, run).dump() + "\n", where);
     write(partial / map_file_name(s.world, "obstacles"), obstacles_geojson(s.world, run.obstacles).dump() + "\n", where);
     if (s.sites_from_grid) write(partial / "sites.csv", sites_csv(s.sites), where);
+    write(partial / "scene.json", scene_json(s, run).dump() + "\n", where);
     write(partial / "metrics.json", run.metrics.to_json().dump(2) + "\n", where);
+    // the frames, drawn from the files just written (as romie render draws them later)
+    if (gl) render_frames(*gl, partial.string(), frame_times(s.snapshots, partial.string()), s.snapshots.cameras, s.snapshots.width, s.snapshots.height);
+    // the report and the summary, from the same files
+    write(partial / "report.html", run_report_html(partial.string()), where);
+    write(partial / "summary.md", summary_markdown(partial.string()), where);
     // the earlier run steps aside, the new one takes its name, then the earlier one goes
     if (fs::exists(d, ec)) fs::rename(d, old);
     fs::rename(partial, d);
@@ -110,10 +119,15 @@ void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, 
 }
 
 RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const std::string& dir, const std::vector<RunObserver*>& observers,
-                           const std::string& where, const std::atomic<bool>* interrupt) {
+                           const std::string& where, const std::atomic<bool>* interrupt, const std::string& gl_backend) {
   check_run_directory(dir, where);
+  const std::unique_ptr<GlContext> gl = gl_backend.empty() ? nullptr : make_gl_context(gl_backend);
   RunRecord run = run_mission(scenario, seed, observers, interrupt);
-  write_run(dir, scenario, run, where);
+  if (gl) {
+    run.metrics.renderer = gl->backend();
+    run.metrics.gl_renderer = gl->renderer();
+  }
+  write_run(dir, scenario, run, where, gl.get());
   return run;
 }
 

@@ -1,20 +1,24 @@
-// Top-down frames read back as pixels: the robot's colour where its pose projects, the ground's
-// where nothing is, each site's status colour at its place; the same run gives the same PNG
-// bytes; both GL backends draw; an unknown backend is an error, not a fallback.
+// Frames read back as pixels: the robot's colour where its pose projects, the ground's where
+// nothing is, each site's status colour at its place; the same records give the same PNG bytes;
+// both GL backends draw; an unknown backend is an error, not a fallback; a run's frames are
+// listed and readable.
 #include "sim/render/top_down.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
-#include "sim/mission/mission.h"
 #include "sim/render/png_file.h"
+#include "sim/report/run_directory.h"
+#include "sim/report/scene_file.h"
 #include "temp_files.h"
 
 namespace romie::sim {
 namespace {
 
-bool is(const Image& img, const Eigen::Vector2d& px, palette::Rgb c, int tol = 12) {
+bool is(const Image& img, const Eigen::Vector2d& px, Rgb8 c, int tol = 12) {
   const int x = static_cast<int>(std::floor(px.x())), y = static_cast<int>(std::floor(px.y()));
   if (x < 0 || y < 0 || x >= img.width || y >= img.height) return false;
   const std::uint8_t* p = img.at(x, y);
@@ -26,9 +30,13 @@ std::string rgb(const Image& img, const Eigen::Vector2d& px) {
   return std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]);
 }
 
+// blocked-site run once into a directory, with its frames (osmesa)
 struct BlockedRun {
+  testing::TempDir dir;
+  std::string run_dir = dir.path("blocked");
   Scenario scenario = load_scenario(ROMIE_SOURCE_DIR "/scenarios/blocked-site.yaml");
-  RunRecord run = run_mission(scenario, 1);
+  RunRecord run = run_to_directory(scenario, 1, run_dir, {}, "--out", nullptr, "osmesa");
+  Scene scene = read_scene(run_dir);
 };
 
 const BlockedRun& blocked() {
@@ -36,45 +44,56 @@ const BlockedRun& blocked() {
   return r;
 }
 
-TEST(TopDown, PixelsShowTheRobotTheGroundAndEachSitesStatus) {
+TEST(Frames, PixelsShowTheRobotTheGroundAndEachSitesStatus) {
   const BlockedRun& b = blocked();
   auto ctx = make_gl_context("osmesa");
   EXPECT_NE(ctx->renderer().find("llvmpipe"), std::string::npos) << ctx->renderer();
-  const double end = b.run.trajectory.back().t;
-  const TopDownView view = overview_view(b.scenario, b.run, 1280, 720);
-  const Image img = render_top_down(*ctx, b.scenario, b.run, end, view);
+  const double end = b.scene.end_t;
+  const TopDownView view = overview_view(b.scene, 1280, 720);
+  const Image img = render_top_down(*ctx, b.scene, end, view);
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 720);
-  const TrajectorySample pose = pose_at(b.run, end);
+  const SceneSample pose = b.scene.pose_at(end);
   EXPECT_TRUE(is(img, view.pixel({pose.x, pose.y}), palette::kRobot)) << rgb(img, view.pixel({pose.x, pose.y}));
-  // the ground: the middle of a grid cell in the view's top-left corner
-  const double step = grid_step_m(view), mpp = view.metres_per_px();
-  const Eigen::Vector2d corner(view.centre.x() - view.width_m / 2 + 3 * step / 4, view.centre.y() + 720 * mpp / 2 - 3 * step / 4);
-  const Eigen::Vector2d cell((std::floor(corner.x() / step) + 0.5) * step, (std::floor(corner.y() / step) + 0.5) * step);
-  EXPECT_TRUE(is(img, view.pixel(cell), palette::kGround, 2)) << rgb(img, view.pixel(cell));
+  // the ground: the first grid cell's middle that is far from every site, the track and the panels
+  const double step = grid_step_m(view);
+  bool found = false;
+  for (double y = view.centre.y() - 3 * step; y <= view.centre.y() + 3 * step && !found; y += step)
+    for (double x = view.centre.x() - 5 * step; x <= view.centre.x() + 5 * step && !found; x += step) {
+      const Eigen::Vector2d c((std::floor(x / step) + 0.5) * step, (std::floor(y / step) + 0.5) * step);
+      bool clear = true;
+      for (const SceneSite& s : b.scene.sites) clear = clear && (s.xy - c).norm() > step / 2;
+      for (const SceneSample& t : b.scene.trajectory) clear = clear && (Eigen::Vector2d(t.x, t.y) - c).norm() > step / 2;
+      for (const auto& o : b.scene.obstacles) clear = clear && (o[0] - c).norm() > step;
+      const Eigen::Vector2d px = view.pixel(c);
+      if (!clear || px.y() < 100 || px.y() > 500 || px.x() < 300 || px.x() > 1000) continue;
+      found = true;
+      EXPECT_TRUE(is(img, px, palette::kGround, 2)) << rgb(img, px);
+    }
+  EXPECT_TRUE(found);
   // at the end: site 3 skipped, the rest drilled (the robot stands on the last one)
-  for (int i = 0; i < static_cast<int>(b.scenario.sites_xy.size()); ++i) {
-    const Eigen::Vector2d at = view.pixel(b.scenario.sites_xy[i]) + Eigen::Vector2d(3, 3);  // beside the route's lines
-    if ((b.scenario.sites_xy[i] - Eigen::Vector2d(pose.x, pose.y)).norm() < 20 * mpp) continue;
+  for (int i = 0; i < static_cast<int>(b.scene.sites.size()); ++i) {
+    if ((b.scene.sites[i].xy - Eigen::Vector2d(pose.x, pose.y)).norm() < 20 * view.metres_per_px()) continue;
+    const Eigen::Vector2d at = view.pixel(b.scene.sites[i].xy) + Eigen::Vector2d(0, 4);  // off the skip cross
     EXPECT_TRUE(is(img, at, i == 3 ? palette::kSkipped : palette::kDrilled)) << "site " << i << ": " << rgb(img, at);
   }
   // at the start every site is still to do
-  const Image start = render_top_down(*ctx, b.scenario, b.run, 0, view);
-  for (int i = 1; i < static_cast<int>(b.scenario.sites_xy.size()); ++i)
-    EXPECT_TRUE(is(start, view.pixel(b.scenario.sites_xy[i]) + Eigen::Vector2d(3, 3), palette::kPending)) << "site " << i;
+  const Image start = render_top_down(*ctx, b.scene, 0, view);
+  for (int i = 1; i < static_cast<int>(b.scene.sites.size()); ++i)
+    EXPECT_TRUE(is(start, view.pixel(b.scene.sites[i].xy) + Eigen::Vector2d(0, 4), palette::kToDo)) << "site " << i;
 }
 
-TEST(TopDown, TheSameRunGivesTheSamePngBytesOnEitherBackend) {
+TEST(Frames, TheSameRecordsGiveTheSamePngBytesOnEitherBackend) {
   const BlockedRun& b = blocked();
-  const double t = b.run.trajectory[b.run.trajectory.size() / 2].t;
+  const double t = b.scene.end_t / 2;
   auto osmesa = make_gl_context("osmesa");
-  const TopDownView follow = follow_view(b.run, t, 640, 360);
-  const std::string first = png_bytes(render_top_down(*osmesa, b.scenario, b.run, t, follow));
-  EXPECT_EQ(png_bytes(render_top_down(*osmesa, b.scenario, b.run, t, follow)), first);
+  const TopDownView follow = follow_view(b.scene, t, 640, 360);
+  const std::string first = png_bytes(render_top_down(*osmesa, b.scene, t, follow));
+  EXPECT_EQ(png_bytes(render_top_down(*osmesa, b.scene, t, follow)), first);
   auto egl = make_gl_context("egl");
   EXPECT_EQ(egl->backend(), "egl");
   EXPECT_NE(egl->renderer().find("llvmpipe"), std::string::npos) << egl->renderer();
-  const Image e = render_top_down(*egl, b.scenario, b.run, t, follow);
+  const Image e = render_top_down(*egl, b.scene, t, follow);
   EXPECT_EQ(e.width, 640);
   // the PNG reads back as the image it was made of
   testing::TempDir dir;
@@ -83,7 +102,29 @@ TEST(TopDown, TheSameRunGivesTheSamePngBytesOnEitherBackend) {
   EXPECT_THROW(read_png(dir.write("bad.png", "not a png")), RenderError);
 }
 
-TEST(TopDown, AnUnknownBackendIsAnErrorNotAFallback) {
+TEST(Frames, ARunWritesItsScheduleOfFramesAndListsThem) {
+  const BlockedRun& b = blocked();
+  const nlohmann::json index = nlohmann::json::parse(testing::read_file(b.run_dir + "/frames/frames.json"));
+  // start, five drill stops, one skip, the end
+  ASSERT_EQ(index.size(), 8u) << index.dump(1);
+  std::map<std::string, int> kinds;
+  for (const auto& f : index) {
+    ++kinds[f["kind"]];
+    const Image img = read_png(b.run_dir + "/" + f["file"].get<std::string>());
+    EXPECT_EQ(img.width, 1280);
+    EXPECT_EQ(img.height, 720);
+  }
+  EXPECT_EQ(kinds["start"], 1);
+  EXPECT_EQ(kinds["drill"], 5);
+  EXPECT_EQ(kinds["skip"], 1);
+  EXPECT_EQ(kinds["end"], 1);
+  EXPECT_TRUE(std::filesystem::exists(b.run_dir + "/frames/000-start-overview.png"));
+  const nlohmann::json m = nlohmann::json::parse(testing::read_file(b.run_dir + "/metrics.json"));
+  EXPECT_EQ(m["renderer"]["backend"], "osmesa");
+  EXPECT_NE(m["renderer"]["gl_renderer"].get<std::string>().find("llvmpipe"), std::string::npos);
+}
+
+TEST(Frames, AnUnknownBackendIsAnErrorNotAFallback) {
   try {
     make_gl_context("vulkan");
     FAIL() << "no error";

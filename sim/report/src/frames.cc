@@ -1,0 +1,61 @@
+#include "sim/report/frames.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+#include "common/text_file.h"
+#include "sim/render/png_file.h"
+#include "sim/render/top_down.h"
+
+namespace romie::sim {
+
+namespace {
+
+std::string frame_name(std::size_t seq, const FrameTime& f, const std::string& camera) {
+  char name[128];
+  std::snprintf(name, sizeof name, "frames/%03zu-%s%s-%s.png", seq, f.kind.c_str(), f.site >= 0 ? ("-site" + std::to_string(f.site)).c_str() : "",
+                camera.c_str());
+  return name;
+}
+
+nlohmann::json to_json(const FrameFile& f) {
+  return {{"file", f.file}, {"t", f.t}, {"kind", f.kind}, {"site", f.site >= 0 ? nlohmann::json(f.site) : nlohmann::json(nullptr)}, {"camera", f.camera}};
+}
+
+}  // namespace
+
+std::vector<FrameFile> render_frames(GlContext& gl, const std::string& dir, const std::vector<FrameTime>& times,
+                                     const std::vector<std::string>& cameras, int width, int height) {
+  const Scene scene = read_scene(dir);
+  std::filesystem::create_directories(dir + "/frames");
+  std::vector<FrameFile> made;
+  const TopDownView overview = overview_view(scene, width, height);
+  for (std::size_t k = 0; k < times.size(); ++k)
+    for (const std::string& camera : cameras) {
+      const FrameTime& f = times[k];
+      const TopDownView view = camera == "follow" ? follow_view(scene, f.t, width, height) : overview;
+      FrameFile out{frame_name(k, f, camera), f.t, f.kind, camera, f.site};
+      write_png(dir + "/" + out.file, render_top_down(gl, scene, f.t, view));
+      made.push_back(out);
+    }
+  // the index: what was there, with these frames put in (by file name)
+  std::map<std::string, nlohmann::json> index;
+  const std::string index_path = dir + "/frames/frames.json";
+  if (std::filesystem::exists(index_path)) {
+    const nlohmann::json old = nlohmann::json::parse(read_text_file(index_path), nullptr, false);
+    if (old.is_array())
+      for (const nlohmann::json& e : old)
+        if (e.is_object() && e.contains("file") && e["file"].is_string()) index[e["file"].get<std::string>()] = e;
+  }
+  for (const FrameFile& f : made) index[f.file] = to_json(f);
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [file, e] : index) list.push_back(e);
+  write_file_atomically(index_path, list.dump(1) + "\n", dir);
+  return made;
+}
+
+}  // namespace romie::sim
