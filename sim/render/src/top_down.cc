@@ -71,11 +71,18 @@ TopDownView overview_view(const Scene& scene, int width_px, int height_px) {
   for (const SceneSite& p : scene.sites) lo = lo.cwiseMin(p.xy), hi = hi.cwiseMax(p.xy);
   for (const SceneSample& t : scene.trajectory) lo = lo.cwiseMin(Eigen::Vector2d(t.x, t.y)), hi = hi.cwiseMax(Eigen::Vector2d(t.x, t.y));
   if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
+  // the field goes where no panel covers it: below the caption, right of the legend, above the
+  // scale bar, with room for the labels right of the outermost sites
+  const double left = 180, right = 60, top = 70, bottom = 56;
+  const double region_w = std::max(64.0, width_px - left - right), region_h = std::max(64.0, height_px - top - bottom);
+  const Eigen::Vector2d span = (hi - lo).cwiseMax(Eigen::Vector2d(20, 20));
+  const double mpp = std::max(span.x() / region_w, span.y() / region_h) * 1.04;
+  const Eigen::Vector2d mid = (lo + hi) / 2;
+  const double off_x = (left + region_w / 2) - width_px / 2.0, off_y = (top + region_h / 2) - height_px / 2.0;  // region centre from image centre, px
   TopDownView v;
   v.width_px = width_px, v.height_px = height_px;
-  v.centre = (lo + hi) / 2;
-  const Eigen::Vector2d span = (hi - lo).cwiseMax(Eigen::Vector2d(20, 20)) * 1.15;  // a margin round the outermost site
-  v.width_m = std::max(span.x(), span.y() * width_px / height_px);
+  v.width_m = mpp * width_px;
+  v.centre = {mid.x() - off_x * mpp, mid.y() + off_y * mpp};
   return v;
 }
 

@@ -187,7 +187,7 @@ std::string plots(const RunFiles& r) {
       budget[p.phase] += s.t - p.t;
     }
     if (k % every == 0 || k + 1 == r.samples.size()) {
-      dist.x.push_back(s.t / 3600), dist.y.push_back(d / 1000);
+      dist.x.push_back(s.t / 3600), dist.y.push_back(d);
       speed.x.push_back(s.t / 3600), speed.y.push_back(s.v);
     }
   }
@@ -204,7 +204,10 @@ std::string plots(const RunFiles& r) {
   std::vector<std::pair<std::string, double>> parts;
   for (const char* p : {"driving", "drilling", "waiting", "recovering"}) parts.emplace_back(p, budget[p]);
   std::string out = "<h2 id=\"plots\">Plots</h2>";
-  out += svg::line_chart("Distance driven", "simulated time (h)", "distance (km)", {dist}) + "<br>";
+  const bool km = d >= 2000;
+  if (km)
+    for (double& y : dist.y) y /= 1000;
+  out += svg::line_chart("Distance driven", "simulated time (h)", km ? "distance (km)" : "distance (m)", {dist}) + "<br>";
   out += svg::line_chart("Speed", "simulated time (h)", "speed (m/s)", {speed}) + "<br>";
   out += svg::paired_bars("Straight-line distance and distance driven, per leg", "metres", legs, planned, driven, "straight line to the site (at the leg's start)",
                           "driven") + "<br>";

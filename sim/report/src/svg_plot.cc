@@ -108,8 +108,10 @@ std::string paired_bars(const std::string& title, const std::string& y_label, co
     << "\" role=\"img\" aria-label=\"" << escape(title) << "\" font-family=\"sans-serif\" font-size=\"12\">";
   o << "<text x=\"" << left << "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">" << escape(title) << "</text>";
   o << "<rect x=\"" << left << "\" y=\"26\" width=\"12\" height=\"10\" fill=\"" << kColours[0] << "\"/><text x=\"" << left + 16 << "\" y=\"35\">"
-    << escape(a_name) << "</text><rect x=\"" << left + 200 << "\" y=\"26\" width=\"12\" height=\"10\" fill=\"#f3b38f\" stroke=\"" << kColours[1]
-    << "\"/><text x=\"" << left + 216 << "\" y=\"35\">" << escape(b_name) << "</text>";
+    << escape(a_name) << "</text>";
+  const int bx = left + 40 + 7 * static_cast<int>(a_name.size());  // past the first entry's text (about 7 px a character)
+  o << "<rect x=\"" << bx << "\" y=\"26\" width=\"12\" height=\"10\" fill=\"#f3b38f\" stroke=\"" << kColours[1] << "\"/><text x=\"" << bx + 16
+    << "\" y=\"35\">" << escape(b_name) << "</text>";
   for (double v = 0; v <= y1 + ys * 1e-9; v += ys)
     o << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << num(Y(v)) << "\" y2=\"" << num(Y(v)) << "\" stroke=\"#ddd\"/><text x=\""
       << left - 6 << "\" y=\"" << num(Y(v) + 4) << "\" text-anchor=\"end\">" << tick_label(v) << "</text>";
