@@ -2,12 +2,13 @@
 # The sanitizer half of CI: the unit tests built with clang-14, AddressSanitizer and UBSan
 # (build-san/, shared with the fuzz targets), run by ctest without the whole-mission tests
 # (MissionLong.*) and the scenario suite's runs (label scenario: the same code as the mission
-# tests, at several times the cost), then every fuzz target for SECONDS (default 30) as a regression check.
+# tests, at several times the cost), then every fuzz target for SECONDS (default 30) as a
+# regression check. LeakSanitizer passes over leaks inside Mesa only (tests/lsan.supp).
 # Usage: tools/run-sanitized.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROMIE_FUZZ=ON >/dev/null
 cmake --build build-san -j2
-(cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
+(cd build-san && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
 bash tools/fuzz.sh "${1:-30}"

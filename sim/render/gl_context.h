@@ -63,10 +63,11 @@ class GlContext {
 
  protected:
   void resolve_functions(void* (*lookup)(const char*));
+  // the framebuffer objects, deleted while the context is still current (backends' destructors)
+  void release_targets();
   std::string backend_;
 
  private:
-  void release_targets();
   GlFunctions gl_;
   int width_ = 0, height_ = 0, samples_ = 0;
   GLuint draw_fbo_ = 0, read_fbo_ = 0, colour_ms_ = 0, depth_ms_ = 0, colour_ = 0;

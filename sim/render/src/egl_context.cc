@@ -38,7 +38,10 @@ class EglContext : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("cannot make the context current without a surface");
     resolve_functions(lookup);
   }
-  ~EglContext() override { release(); }
+  ~EglContext() override {
+    release_targets();
+    release();
+  }
 
  private:
   [[noreturn]] void fail(const std::string& what) {
@@ -50,7 +53,9 @@ class EglContext : public GlContext {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // the display stays initialised: it is the process's one surfaceless display (EGL hands the
+    // same one back), and terminating it unloads Mesa's driver, whose few leaked bytes would then
+    // show up under LeakSanitizer without a module to name them by
     display_ = EGL_NO_DISPLAY;
   }
   EGLDisplay display_ = EGL_NO_DISPLAY;

@@ -16,6 +16,7 @@ void GlContext::resolve_functions(void* (*lookup)(const char*)) {
 }
 
 void GlContext::release_targets() {
+  if (!gl_.glDeleteFramebuffers) return;  // never got as far as resolving
   if (draw_fbo_) gl_.glDeleteFramebuffers(1, &draw_fbo_);
   if (read_fbo_) gl_.glDeleteFramebuffers(1, &read_fbo_);
   const GLuint rbs[] = {colour_ms_, depth_ms_, colour_};

@@ -25,7 +25,11 @@ class OsMesaContext : public GlContext {
     }
     resolve_functions(lookup);
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+  ~OsMesaContext() override {
+    release_targets();
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbound first, so the context frees its framebuffer
+    OSMesaDestroyContext(ctx_);
+  }
 
  private:
   OSMesaContext ctx_ = nullptr;
