@@ -224,11 +224,18 @@ Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDow
   // the driven track up to t
   colour(gl, palette::kDriven);
   gl.glLineWidth(2);
+  // thinned to a vertex every half pixel: a 10 Hz track of a 10 h run is 360 000 samples
   gl.glBegin(GL_LINE_STRIP);
+  Eigen::Vector2d last(1e300, 1e300);
+  const SceneSample* tail = nullptr;
   for (const SceneSample& p : scene.trajectory) {
     if (p.t > t) break;
+    tail = &p;
+    if (std::abs(p.x - last.x()) + std::abs(p.y - last.y()) < 0.5 * mpp) continue;
     gl.glVertex2d(p.x, p.y);
+    last = {p.x, p.y};
   }
+  if (tail) gl.glVertex2d(tail->x, tail->y);
   gl.glEnd();
 
   // sites: a disc in the colour of what it was at t, with a dark ring
