@@ -36,7 +36,7 @@ struct CheckArgs {
   std::vector<std::string> scenarios;
   std::string junit, out = "out/check", shard = "1/1";
   int jobs = 0, repeat = 1;
-  bool list = false, json = false;
+  bool list = false, json = false, render = false;
 };
 
 std::atomic<bool> stop_requested{false};
@@ -168,7 +168,9 @@ int run_check(const CheckArgs& a) {
       const Job j = queue.front();
       queue.pop_front();
       const std::string dir = a.out + "/" + list[j.scenario].name + j.dir();
-      running[spawn({self, "run", list[j.scenario].path, "--out", dir, "--quiet", "--no-render"}, "/dev/null", dir + ".log")] = j;
+      std::vector<std::string> argv = {self, "run", list[j.scenario].path, "--out", dir, "--quiet"};
+      if (!a.render) argv.push_back("--no-render");  // physics only; romie render draws frames later
+      running[spawn(argv, "/dev/null", dir + ".log")] = j;
     }
     if (running.empty()) break;  // stopped with some not started
     const ChildExit e = wait_any();
@@ -208,6 +210,7 @@ Command add_check_command(CLI::App& app) {
   c->add_option("--jobs", a->jobs, "scenarios at once (default 0: every core this process may use)")->check(CLI::Range(0, 256));
   c->add_option("--shard", a->shard, "run the I-th of N slices of the list (1-based, such as 2/4)");
   c->add_option("--repeat", a->repeat, "run each N times; its records must not differ (determinism)");
+  c->add_flag("--render", a->render, "draw each run's frames and report too (by default the gate runs physics only)");
   c->add_flag("--list", a->list, "print the scenario list (of the shard) and run nothing");
   c->add_flag("--json", a->json, "with --list: as a JSON array, for a CI matrix");
   return {c, [a] { return run_check(*a); }};

@@ -1,13 +1,16 @@
 // romie render RUNDIR: draws a finished run's frames again from its records (trajectory, events,
 // scene.json), without physics: the run's own schedule and cameras, or other cameras (--camera)
 // and a frame every S simulated seconds (--every). The same camera and time give the same PNG as
-// the live run's. Frames go to RUNDIR/frames/ and are listed in frames/frames.json.
+// the live run's. Frames go to RUNDIR/frames/ and are listed in frames/frames.json; report.html
+// is written again to show them.
 #include <iostream>
 #include <memory>
 
+#include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "sim/render/gl_context.h"
 #include "sim/report/frames.h"
+#include "sim/report/html_report.h"
 #include "sim/report/scene_file.h"
 #include "tools/cli_options.h"
 
@@ -31,6 +34,8 @@ int run_render(const RenderArgs& a) {
   const std::vector<sim::FrameTime> times = sim::frame_times(n, a.run_dir);
   const std::unique_ptr<sim::GlContext> gl = sim::make_gl_context(a.gl);
   const std::vector<sim::FrameFile> made = sim::render_frames(*gl, a.run_dir, times, n.cameras, n.width, n.height);
+  // the report shows the frames the directory now holds
+  write_file_atomically(a.run_dir + "/report.html", sim::run_report_html(a.run_dir), a.run_dir);
   for (const sim::FrameFile& f : made) std::cout << f.file << "\n";
   std::cerr << "romie render: " << made.size() << " frames into " << a.run_dir << "/frames (" << gl->backend() << ", " << gl->renderer() << ")\n";
   return 0;

@@ -32,7 +32,8 @@ for s in "${scenarios[@]}"; do
   done
   bad=()
   # every file of either directory, metrics.json apart
-  files=$( (ls "$work/old/$name" "$work/new/$name" 2>/dev/null || true) | grep -v -e '^$' -e ':$' -e '^metrics.json$' | sort -u)
+  # (report.html and summary.md are made from the records and show wall time: not compared)
+  files=$( (ls "$work/old/$name" "$work/new/$name" 2>/dev/null || true) | grep -v -e '^$' -e ':$' -e '^metrics.json$' -e '^report.html$' -e '^summary.md$' | sort -u)
   for f in $files; do
     cmp -s "$work/old/$name/$f" "$work/new/$name/$f" || bad+=("$f")
   done

@@ -1,6 +1,7 @@
 // Are two run directories of the same scenario and seed the same records? `romie check --repeat`
 // asks it of every scenario (determinism, instead of retries). Wall-time fields of metrics.json
-// aside, every file must be byte-identical; the answer names the first difference as a person
+// aside, every file must be byte-identical (report.html and summary.md, made from the records
+// with the wall time in them, are not compared); the answer names the first difference as a person
 // reads it: the file, the line, and the event or sample there.
 #pragma once
 

@@ -61,6 +61,11 @@ TEST(CliRender, ADamagedRunDirectoryIsBadInputNamingItsFile) {
   ASSERT_EQ(romie("run " + kBlocked + " --quiet --no-render --out " + run, dir).code, 0);
   EXPECT_FALSE(fs::exists(run + "/frames"));
   EXPECT_EQ(nlohmann::json::parse(read_file(run + "/metrics.json"))["renderer"]["backend"], "none");
+  EXPECT_NE(read_file(run + "/report.html").find("made without frames"), std::string::npos);
+  // frames afterwards, and the report shows them
+  ASSERT_EQ(romie("render " + run, dir).code, 0);
+  EXPECT_EQ(read_file(run + "/report.html").find("made without frames"), std::string::npos);
+  EXPECT_NE(read_file(run + "/report.html").find("<img "), std::string::npos);
   std::string traj = read_file(run + "/trajectory.csv");
   const std::size_t third = traj.find('\n', traj.find('\n', traj.find('\n') + 1) + 1);
   traj.insert(third + 1, "1.0,x,2,3\n");

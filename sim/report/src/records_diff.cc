@@ -23,11 +23,14 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// the records; report.html and summary.md are documents made from them that also show wall time
 std::set<std::string> files_in(const fs::path& dir) {
   std::set<std::string> out;
   std::error_code ec;
-  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file()) out.insert(fs::relative(it->path(), dir).string());
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = fs::relative(it->path(), dir).string();
+    if (it->is_regular_file() && name != "report.html" && name != "summary.md") out.insert(name);
+  }
   return out;
 }
 

@@ -101,8 +101,11 @@ TEST(CheckReport, TheFirstDifferenceOfTwoRecordsIsNamed) {
     dir.write(std::string(run) + "/metrics.json", metrics);
   }
   EXPECT_EQ(first_difference(dir.path("a"), dir.path("b")), std::nullopt);
-  // wall time is not a record's difference
+  // wall time is not a record's difference, nor are the documents that show it
   dir.write("b/metrics.json", R"({"drill_stops": 1, "wall_time_s": 2.5, "real_time_factor": 4})");
+  dir.write("a/report.html", "<p>wall 1.5 s</p>");
+  dir.write("b/report.html", "<p>wall 2.5 s</p>");
+  dir.write("b/summary.md", "| wall_time_s | 2.5 |");
   EXPECT_EQ(first_difference(dir.path("a"), dir.path("b")), std::nullopt);
   dir.write("b/events.jsonl", "{\"t\":0.0,\"type\":\"plan\"}\n{\"site\":2,\"t\":12.5,\"type\":\"drill_start\"}\n");
   const auto e = first_difference(dir.path("a"), dir.path("b"));
