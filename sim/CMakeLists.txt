@@ -53,6 +53,7 @@ target_link_libraries(romie_sim_mission
 # render: off-screen frames of a run; its GL backends (OSMesa, EGL surfaceless) where found
 add_library(romie_sim_render
   render/src/backend_choice.cc
+  render/src/chase.cc
   render/src/gl_context.cc
   render/src/png_file.cc
   render/src/scene.cc

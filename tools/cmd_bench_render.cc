@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "sim/render/chase.h"
 #include "sim/render/png_file.h"
 #include "sim/render/top_down.h"
 #include "sim/report/scene_file.h"
@@ -46,7 +47,7 @@ int run_bench_render(const BenchRenderArgs& a) {
     const double t = scene.end_t * k / std::max(1, a.frames - 1);
     const sim::TopDownView view = a.camera == "follow" ? sim::follow_view(scene, t, a.width, a.height) : sim::overview_view(scene, a.width, a.height);
     const auto t0 = std::chrono::steady_clock::now();
-    const sim::Image img = sim::render_top_down(*gl, scene, t, view);
+    const sim::Image img = a.camera == "chase" ? sim::render_chase(*gl, scene, t, a.width, a.height) : sim::render_top_down(*gl, scene, t, view);
     draw.push_back(seconds_since(t0));
     for (int level : {1, 2, 3, 6, 9}) {
       const auto t1 = std::chrono::steady_clock::now();
@@ -73,7 +74,7 @@ Command add_bench_render_command(CLI::App& app) {
   CLI::App* b = app.add_subcommand("bench-render", "the cost of a frame of a finished run: drawing, read-back, PNG encoding (prints JSON)");
   b->add_option("RUNDIR", a->run_dir, "a run directory (romie run's --out)")->required();
   b->add_option("--gl", a->gl, "osmesa or egl")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
-  b->add_option("--camera", a->camera, "overview or follow")->check(CLI::IsMember({"overview", "follow"}))->capture_default_str();
+  b->add_option("--camera", a->camera, "overview, follow or chase")->check(CLI::IsMember({"overview", "follow", "chase"}))->capture_default_str();
   b->add_option("--frames", a->frames, "frames to time, spread over the run")->capture_default_str();
   b->add_option("--width", a->width, "pixels")->check(CLI::Range(64, 7680))->capture_default_str();
   b->add_option("--height", a->height, "pixels")->check(CLI::Range(64, 4320))->capture_default_str();

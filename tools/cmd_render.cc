@@ -47,7 +47,7 @@ Command add_render_command(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* r = app.add_subcommand("render", "draw a finished run's frames again from its records, without physics");
   r->add_option("RUNDIR", a->run_dir, "a run directory (romie run's --out)")->required();
-  r->add_option("--camera", a->cameras, "overview or follow (repeatable; default: the run's own cameras)")->check(CLI::IsMember({"overview", "follow"}));
+  r->add_option("--camera", a->cameras, "overview, follow or chase (repeatable; default: the run's own cameras)")->check(CLI::IsMember({"overview", "follow", "chase"}));
   r->add_option("--every", a->every_s, "a frame every S simulated seconds (with the start and the end) instead of the run's schedule")->check(kFinite);
   r->add_option("--gl", a->gl, "osmesa or egl")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   return {r, [a] { return run_render(*a); }};

@@ -10,5 +10,6 @@ cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROMIE_FUZZ=ON >/dev/null
 cmake --build build-san -j2
-(cd build-san && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
+supp="$PWD/tests/lsan.supp"  # absolute: ctest runs from build-san/
+(cd build-san && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$supp UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
 bash tools/fuzz.sh "${1:-30}"

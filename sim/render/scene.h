@@ -6,12 +6,13 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace romie::sim {
 
 struct SceneSample {
   double t = 0, x = 0, y = 0, yaw = 0;
+  bool drilling = false;
 };
 
 struct SceneSite {
@@ -22,13 +23,31 @@ struct SceneSite {
   double t_done = 0;
 };
 
+struct SceneObstacle {
+  std::vector<Eigen::Vector2d> outline;  // its footprint
+  double top = 1;                        // height of its top above the ground
+  bool sphere = false;                   // a sphere of `radius` about `centre` (a boulder, partly sunk)
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0;
+};
+
+// one of the robot's shapes (its URDF's collision geometry, which is its visual geometry too)
+struct SceneShape {
+  enum class Kind { Box, Cylinder, Sphere } kind = Kind::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: extents; cylinder: radius, length (axis z); sphere: radius
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in base_link, joints at zero, base_link on the ground
+  bool auger = false;                                       // lowered by auger_drop_m while drilling
+};
+
 struct Scene {
   std::string name;
   std::vector<SceneSite> sites;
-  std::vector<std::vector<Eigen::Vector2d>> obstacles;  // footprint outlines
+  std::vector<SceneObstacle> obstacles;
   std::vector<int> planned_order;                       // the first plan's site order
   std::vector<SceneSample> trajectory;
   double front = 0.6, rear = -0.6, half_width = 0.5;    // the robot's footprint about base_link
+  std::vector<SceneShape> robot;                        // for the perspective camera
+  double auger_drop_m = 0;
   double end_t = 0;                                     // the run's last simulated time
 
   // the robot's recorded pose at t: the last sample at or before it
@@ -36,5 +55,10 @@ struct Scene {
   // "to_do", "drilled", "skipped" or "not_reached": what site i was at time t
   std::string status_at(int i, double t) const;
 };
+
+// a polyline cut into dashes of `dash` with gaps of `gap` (same units), as line segments
+// (begin, end): drawn explicitly, since GL's line stipple carries its phase from one draw to the
+// next on llvmpipe, and a frame must not depend on what was drawn before it
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> dashes(const std::vector<Eigen::Vector3d>& line, double dash, double gap);
 
 }  // namespace romie::sim

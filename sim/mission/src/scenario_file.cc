@@ -62,7 +62,7 @@ void read_snapshots(const yaml::Document& doc, const YAML::Node& node, SnapshotS
 }  // namespace
 
 const std::vector<std::string>& camera_names() {
-  static const std::vector<std::string> names = {"overview", "follow"};
+  static const std::vector<std::string> names = {"overview", "follow", "chase"};
   return names;
 }
 

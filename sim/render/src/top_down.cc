@@ -196,7 +196,8 @@ Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDow
 
   // obstacles at their true size, but never under a pixel
   colour(gl, palette::kObstacle);
-  for (const std::vector<Eigen::Vector2d>& outline : scene.obstacles) {
+  for (const SceneObstacle& ob : scene.obstacles) {
+    const std::vector<Eigen::Vector2d>& outline = ob.outline;
     Eigen::Vector2d lo = outline[0], hi = outline[0], c = Eigen::Vector2d::Zero();
     for (const Eigen::Vector2d& p : outline) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), c += p;
     c /= static_cast<double>(outline.size());
@@ -213,12 +214,11 @@ Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDow
   if (!scene.planned_order.empty()) {
     colour(gl, palette::kPlanned);
     gl.glLineWidth(2);
-    gl.glEnable(GL_LINE_STIPPLE);
-    gl.glLineStipple(3, 0xF0F0);
-    gl.glBegin(GL_LINE_STRIP);
-    for (int k : scene.planned_order) gl.glVertex2d(scene.sites[k].xy.x(), scene.sites[k].xy.y());
+    std::vector<Eigen::Vector3d> route;
+    for (int k : scene.planned_order) route.emplace_back(scene.sites[k].xy.x(), scene.sites[k].xy.y(), 0);
+    gl.glBegin(GL_LINES);
+    for (const auto& [a, b] : dashes(route, 12 * mpp, 12 * mpp)) gl.glVertex2d(a.x(), a.y()), gl.glVertex2d(b.x(), b.y());
     gl.glEnd();
-    gl.glDisable(GL_LINE_STIPPLE);
   }
 
   // the driven track up to t

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/text_file.h"
+#include "sim/render/chase.h"
 #include "sim/render/png_file.h"
 #include "sim/render/top_down.h"
 
@@ -37,9 +38,13 @@ std::vector<FrameFile> render_frames(GlContext& gl, const std::string& dir, cons
   for (std::size_t k = 0; k < times.size(); ++k)
     for (const std::string& camera : cameras) {
       const FrameTime& f = times[k];
-      const TopDownView view = camera == "follow" ? follow_view(scene, f.t, width, height) : overview;
       FrameFile out{frame_name(k, f, camera), f.t, f.kind, camera, f.site};
-      write_png(dir + "/" + out.file, render_top_down(gl, scene, f.t, view));
+      if (camera == "chase") {
+        write_png(dir + "/" + out.file, render_chase(gl, scene, f.t, width, height));
+      } else {
+        const TopDownView view = camera == "follow" ? follow_view(scene, f.t, width, height) : overview;
+        write_png(dir + "/" + out.file, render_top_down(gl, scene, f.t, view));
+      }
       made.push_back(out);
     }
   // the index: what was there, with these frames put in (by file name)

@@ -1,6 +1,8 @@
 #include "sim/report/scene_file.h"
 
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -34,6 +36,42 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// the robot's shapes in base_link with the joints at zero, base_link raised so the lowest shape
+// stands on the ground
+nlohmann::json robot_shapes(const robot::RobotDescription& r) {
+  std::vector<Eigen::Isometry3d> body_in_root(r.bodies.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 1; i < r.bodies.size(); ++i) body_in_root[i] = body_in_root[r.bodies[i].parent] * r.bodies[i].joint_origin;
+  const Eigen::Isometry3d root_in_base = r.base_in_body.inverse();
+  struct Placed {
+    const robot::CollisionPrimitive* shape;
+    Eigen::Isometry3d pose;
+    bool auger;
+  };
+  std::vector<Placed> placed;
+  double lowest = 1e9;
+  for (std::size_t i = 0; i < r.bodies.size(); ++i)
+    for (const robot::CollisionPrimitive& c : r.bodies[i].shapes) {
+      const Eigen::Isometry3d pose = root_in_base * body_in_root[i] * c.origin;
+      const double reach = c.kind == robot::CollisionPrimitive::Kind::Box ? (pose.linear().cwiseAbs() * c.size / 2).z()
+                           : c.kind == robot::CollisionPrimitive::Kind::Sphere ? c.size.x()
+                                                                                : std::abs(pose.linear()(2, 2)) * c.size.y() / 2 + c.size.x() * std::hypot(pose.linear()(2, 0), pose.linear()(2, 1));
+      const bool auger = static_cast<int>(i) == r.auger.body;
+      if (!auger) lowest = std::min(lowest, pose.translation().z() - reach);
+      placed.push_back({&c, pose, auger});
+    }
+  nlohmann::json out = nlohmann::json::array();
+  for (const Placed& p : placed) {
+    const Eigen::Quaterniond q(p.pose.linear());
+    const Eigen::Vector3d at = p.pose.translation() - Eigen::Vector3d(0, 0, lowest < 1e9 ? lowest : 0);
+    const char* kind = p.shape->kind == robot::CollisionPrimitive::Kind::Box ? "box" : p.shape->kind == robot::CollisionPrimitive::Kind::Cylinder ? "cylinder" : "sphere";
+    out.push_back({{"kind", kind},
+                   {"size", {to_mm(p.shape->size.x()), to_mm(p.shape->size.y()), to_mm(p.shape->size.z())}},
+                   {"pose", {to_mm(at.x()), to_mm(at.y()), to_mm(at.z()), rounded(q.w(), 1e6), rounded(q.x(), 1e6), rounded(q.y(), 1e6), rounded(q.z(), 1e6)}},
+                   {"auger", p.auger}});
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json scene_json(const Scenario& s, const RunRecord& run) {
@@ -41,18 +79,23 @@ nlohmann::json scene_json(const Scenario& s, const RunRecord& run) {
   for (std::size_t i = 0; i < s.sites_xy.size(); ++i)
     sites.push_back({{"x", to_mm(s.sites_xy[i].x())}, {"y", to_mm(s.sites_xy[i].y())}, {"label", s.sites.label(static_cast<int>(i))}});
   for (const Obstacle& o : run.obstacles) {
+    nlohmann::json ob = {{"top", to_mm(o.top())}};
     if (o.shape == ShapeKind::Box) {
       nlohmann::json ring = nlohmann::json::array();
       for (const Eigen::Vector2d& p : footprint_outline(o)) ring.push_back({to_mm(p.x()), to_mm(p.y())});
       ring.erase(ring.end() - 1);  // the outline comes closed
-      obstacles.push_back({{"polygon", ring}});
+      ob["polygon"] = ring;
     } else {
-      obstacles.push_back({{"circle", {to_mm(o.centre.x()), to_mm(o.centre.y()), to_mm(o.footprint_radius())}}});
+      ob["circle"] = {to_mm(o.centre.x()), to_mm(o.centre.y()), to_mm(o.footprint_radius())};
+      if (o.shape == ShapeKind::Sphere) ob["sphere"] = {to_mm(o.centre.z()), to_mm(o.size.x())};
     }
+    obstacles.push_back(ob);
   }
   const robot::Footprint& f = s.robot.footprint;
   const SnapshotSettings& n = s.snapshots;
   return {{"format", 1},
+          {"robot_shapes", robot_shapes(s.robot)},
+          {"auger_drop_m", to_mm(s.robot.auger.stroke_m)},
           {"sites", sites},
           {"obstacles", obstacles},
           {"robot_footprint_m", {{"front", to_mm(f.front)}, {"rear", to_mm(f.rear)}, {"half_width", to_mm(f.half_width())}}},
@@ -82,16 +125,34 @@ Scene read_scene(const std::string& dir) {
   field(scene_path, 0, "sites, obstacles or robot_footprint_m", [&] {
     for (const nlohmann::json& s : sj.at("sites")) scene.sites.push_back({{s.at("x").get<double>(), s.at("y").get<double>()}, s.at("label").get<std::string>(), "", 0});
     for (const nlohmann::json& o : sj.at("obstacles")) {
-      std::vector<Eigen::Vector2d> ring;
+      SceneObstacle ob;
+      ob.top = o.at("top").get<double>();
       if (o.contains("circle")) {
         const double x = o["circle"].at(0).get<double>(), y = o["circle"].at(1).get<double>(), r = o["circle"].at(2).get<double>();
-        for (int k = 0; k < 24; ++k) ring.emplace_back(x + r * std::cos(k * M_PI / 12), y + r * std::sin(k * M_PI / 12));
+        for (int k = 0; k < 24; ++k) ob.outline.emplace_back(x + r * std::cos(k * M_PI / 12), y + r * std::sin(k * M_PI / 12));
+        if (o.contains("sphere")) {
+          ob.sphere = true;
+          ob.centre = {x, y, o["sphere"].at(0).get<double>()};
+          ob.radius = o["sphere"].at(1).get<double>();
+        }
       } else {
-        for (const nlohmann::json& p : o.at("polygon")) ring.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+        for (const nlohmann::json& p : o.at("polygon")) ob.outline.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
       }
-      if (ring.size() < 3) throw InputError(scene_path, 0, "an obstacle's footprint has under 3 points");
-      scene.obstacles.push_back(ring);
+      if (ob.outline.size() < 3) throw InputError(scene_path, 0, "an obstacle's footprint has under 3 points");
+      scene.obstacles.push_back(ob);
     }
+    for (const nlohmann::json& r : sj.at("robot_shapes")) {
+      SceneShape sh;
+      const std::string kind = r.at("kind").get<std::string>();
+      sh.kind = kind == "box" ? SceneShape::Kind::Box : kind == "cylinder" ? SceneShape::Kind::Cylinder : SceneShape::Kind::Sphere;
+      sh.size = {r.at("size").at(0).get<double>(), r.at("size").at(1).get<double>(), r.at("size").at(2).get<double>()};
+      const nlohmann::json& p = r.at("pose");
+      sh.pose = Eigen::Translation3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()) *
+                Eigen::Quaterniond(p.at(3).get<double>(), p.at(4).get<double>(), p.at(5).get<double>(), p.at(6).get<double>()).normalized();
+      sh.auger = r.at("auger").get<bool>();
+      scene.robot.push_back(sh);
+    }
+    scene.auger_drop_m = sj.at("auger_drop_m").get<double>();
     const nlohmann::json& f = sj.at("robot_footprint_m");
     scene.front = f.at("front").get<double>(), scene.rear = f.at("rear").get<double>(), scene.half_width = f.at("half_width").get<double>();
     return 0;
@@ -138,14 +199,15 @@ Scene read_scene(const std::string& dir) {
       if (cols[k] == name) return k;
     throw InputError(traj_path, 1, "no column " + name);
   };
-  const std::size_t ct = col("t_s"), cx = col("x_m"), cy = col("y_m"), cyaw = col("yaw_rad");
+  const std::size_t ct = col("t_s"), cx = col("x_m"), cy = col("y_m"), cyaw = col("yaw_rad"), cphase = col("phase");
   line_no = 1;
   for (std::string line; std::getline(traj, line);) {
     ++line_no;
     const std::vector<std::string> cells = split(line, ',');
     if (cells.size() < cols.size() - 1) throw InputError(traj_path, line_no, "has " + std::to_string(cells.size()) + " fields, the header " + std::to_string(cols.size()));
     try {
-      scene.trajectory.push_back({std::stod(cells.at(ct)), std::stod(cells.at(cx)), std::stod(cells.at(cy)), std::stod(cells.at(cyaw))});
+      scene.trajectory.push_back({std::stod(cells.at(ct)), std::stod(cells.at(cx)), std::stod(cells.at(cy)), std::stod(cells.at(cyaw)),
+                                  cells.at(cphase) == "drilling"});
     } catch (const std::exception&) {
       throw InputError(traj_path, line_no, "not a number where t_s, x_m, y_m or yaw_rad should be");
     }

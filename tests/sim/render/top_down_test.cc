@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/render/chase.h"
 #include "sim/render/png_file.h"
 #include "sim/report/run_directory.h"
 #include "sim/report/scene_file.h"
@@ -64,7 +65,7 @@ TEST(Frames, PixelsShowTheRobotTheGroundAndEachSitesStatus) {
       bool clear = true;
       for (const SceneSite& s : b.scene.sites) clear = clear && (s.xy - c).norm() > step / 2;
       for (const SceneSample& t : b.scene.trajectory) clear = clear && (Eigen::Vector2d(t.x, t.y) - c).norm() > step / 2;
-      for (const auto& o : b.scene.obstacles) clear = clear && (o[0] - c).norm() > step;
+      for (const auto& o : b.scene.obstacles) clear = clear && (o.outline[0] - c).norm() > step;
       const Eigen::Vector2d px = view.pixel(c);
       if (!clear || px.y() < 100 || px.y() > 500 || px.x() < 300 || px.x() > 1000) continue;
       found = true;
@@ -122,6 +123,57 @@ TEST(Frames, ARunWritesItsScheduleOfFramesAndListsThem) {
   const nlohmann::json m = nlohmann::json::parse(testing::read_file(b.run_dir + "/metrics.json"));
   EXPECT_EQ(m["renderer"]["backend"], "osmesa");
   EXPECT_NE(m["renderer"]["gl_renderer"].get<std::string>().find("llvmpipe"), std::string::npos);
+}
+
+TEST(Frames, TheChaseCameraSeesTheRobotAndTheSitesInTheirColours) {
+  const BlockedRun& b = blocked();
+  auto ctx = make_gl_context("osmesa");
+  // on the way to site 2, with sites 0 and 1 drilled behind and site 2 ahead still to do
+  const double t = (b.scene.sites[1].t_done + b.scene.sites[2].t_done) / 2 - 20;
+  const Image img = render_chase(*ctx, b.scene, t, 1280, 720);
+  const SceneSample pose = b.scene.pose_at(t);
+  // the chassis' top, in the middle of base_link's footprint
+  const double top = [&] {
+    double z = 0;
+    for (const SceneShape& s : b.scene.robot)
+      if (s.kind == SceneShape::Kind::Box && !s.auger) z = std::max(z, s.pose.translation().z());
+    return z;
+  }();
+  const Eigen::Vector2d robot = chase_pixel(b.scene, t, 1280, 720, {pose.x, pose.y, top});
+  EXPECT_NEAR(robot.x(), 640, 40);  // the camera follows it
+  int magenta = 0;
+  for (int dy = -6; dy <= 6; ++dy)
+    for (int dx = -6; dx <= 6; ++dx) magenta += is(img, robot + Eigen::Vector2d(dx, dy), palette::kRobot, 60);
+  EXPECT_GT(magenta, 40) << rgb(img, robot);
+  // the ground ahead and to the side, where nothing stands
+  const Eigen::Vector3d ahead(std::cos(pose.yaw), std::sin(pose.yaw), 0), side(-ahead.y(), ahead.x(), 0);
+  const Eigen::Vector3d empty = Eigen::Vector3d(pose.x, pose.y, 0) + 3 * ahead + 2.5 * side;
+  bool clear = true;
+  for (const SceneSite& s : b.scene.sites) clear = clear && (s.xy - empty.head<2>()).norm() > 2;
+  for (const SceneObstacle& o : b.scene.obstacles) clear = clear && (o.outline[0] - empty.head<2>()).norm() > 4;
+  if (clear) {
+    const Eigen::Vector2d px = chase_pixel(b.scene, t, 1280, 720, empty);
+    EXPECT_TRUE(is(img, px, palette::kGround, 3) || is(img, px, palette::kGrid, 3)) << rgb(img, px);
+  }
+  // the same records give the same bytes
+  EXPECT_EQ(png_bytes(render_chase(*ctx, b.scene, t, 1280, 720)), png_bytes(img));
+}
+
+TEST(Frames, DashesCarryTheirPhaseAcrossVerticesAndAlwaysEnd) {
+  const auto d = dashes({{0, 0, 0}, {4, 0, 0}, {4, 6, 0}}, 2, 1);
+  // along the 10 m: dashes [0,2], [3,5] (round the corner at 4), [6,8], [9,10]
+  ASSERT_EQ(d.size(), 5u);
+  EXPECT_NEAR(d[0].second.x(), 2, 1e-12);
+  EXPECT_NEAR(d[1].first.x(), 3, 1e-12);
+  EXPECT_NEAR(d[1].second.x(), 4, 1e-12);  // the dash goes on past the vertex ...
+  EXPECT_NEAR(d[2].second.y(), 1, 1e-12);  // ... for its last metre
+  EXPECT_NEAR(d[4].first.y(), 5, 1e-12);
+  EXPECT_NEAR(d[4].second.y(), 6, 1e-12);
+  // lengths that do not add up exactly in floating point still end
+  std::vector<Eigen::Vector3d> wiggle;
+  for (int k = 0; k < 1000; ++k) wiggle.emplace_back(k * 0.1 + 1e-13 * k, 0.3 * (k % 3), 0);
+  EXPECT_FALSE(dashes(wiggle, 0.7, 0.3).empty());
+  EXPECT_TRUE(dashes(wiggle, 0, 1).empty());
 }
 
 TEST(Frames, AnUnknownBackendIsAnErrorNotAFallback) {
