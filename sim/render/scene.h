@@ -11,8 +11,10 @@
 namespace romie::sim {
 
 struct SceneSample {
-  double t = 0, x = 0, y = 0, yaw = 0;
-  bool drilling = false;
+  double t = 0, x = 0, y = 0, yaw = 0, v = 0;
+  int leg = 0;
+  std::string phase;  // driving, drilling, recovering, waiting (trajectory.csv's)
+  bool drilling() const { return phase == "drilling"; }
 };
 
 struct SceneSite {

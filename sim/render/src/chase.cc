@@ -189,7 +189,7 @@ Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, c
   // the robot from its shapes; the auger lowered while drilling
   const Eigen::Isometry3d base = Eigen::Translation3d(pose.x, pose.y, 0) * Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ());
   for (const SceneShape& s : scene.robot) {
-    const Eigen::Isometry3d drop = Eigen::Isometry3d(Eigen::Translation3d(0, 0, s.auger && pose.drilling ? -scene.auger_drop_m : 0));
+    const Eigen::Isometry3d drop = Eigen::Isometry3d(Eigen::Translation3d(0, 0, s.auger && pose.drilling() ? -scene.auger_drop_m : 0));
     const Rgb8 c = s.auger ? Rgb8{70, 70, 80} : s.kind == SceneShape::Kind::Cylinder ? Rgb8{40, 40, 40} : palette::kRobot;
     robot_shape(gl, s, base * drop * s.pose, c);
   }
@@ -201,7 +201,7 @@ Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, c
   const TextPainter label(frame_font(), small), caption(frame_font(), big);
   const long secs = static_cast<long>(t);
   char when[96];
-  std::snprintf(when, sizeof when, "t = %ld:%02ld:%02ld (%.0f s simulated)%s", secs / 3600, secs / 60 % 60, secs % 60, t, pose.drilling ? "   drilling" : "");
+  std::snprintf(when, sizeof when, "t = %ld:%02ld:%02ld (%.0f s simulated)%s", secs / 3600, secs / 60 % 60, secs % 60, t, pose.drilling() ? "   drilling" : "");
   const std::string line1 = (title.empty() ? scene.name : title) + " - chase view";
   const int wbox = std::max(caption.width(line1), label.width(when)) + 2 * pad;
   fill_rect(img, 0, 0, wbox, pad * 2 + big + small + pad, palette::kPanel, 225);

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -12,6 +12,7 @@
 #include "common/base64.h"
 #include "common/input_error.h"
 #include "common/text_file.h"
+#include "sim/mission/expectations.h"
 #include "sim/report/scene_file.h"
 #include "sim/report/svg_plot.h"
 
@@ -22,19 +23,13 @@ namespace {
 using nlohmann::json;
 using svg::escape;
 
-struct Sample {
-  double t = 0, x = 0, y = 0, v = 0;
-  int leg = 0;
-  std::string phase;
-};
-
 // what a report is made of, read from the run directory
 struct RunFiles {
   std::string dir;
   json metrics, frames = json::array();
   std::vector<json> events;
-  std::vector<Sample> samples;
-  Scene scene;
+  std::vector<Verdict> verdicts;  // metrics.json's expectations
+  Scene scene;  // with the trajectory
 };
 
 json read_object(const std::string& path) {
@@ -43,39 +38,18 @@ json read_object(const std::string& path) {
   return j;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string cell; std::getline(in, cell, sep);) out.push_back(cell);
-  return out;
-}
-
 RunFiles load(const std::string& dir) {
   RunFiles r;
   r.dir = dir;
-  r.scene = read_scene(dir);  // checks scene.json, metrics.json, events.jsonl and trajectory.csv
+  r.scene = read_scene(dir);  // reads (and checks) scene.json, metrics.json, events.jsonl and trajectory.csv
   r.metrics = read_object(dir + "/metrics.json");
+  try {
+    for (const json& v : r.metrics.value("expectations", json::array())) r.verdicts.push_back(verdict_from_json(v));
+  } catch (const json::exception& e) {
+    throw InputError(dir + "/metrics.json", 0, std::string("expectations: ") + e.what());
+  }
   std::istringstream ev(read_text_file(dir + "/events.jsonl"));
   for (std::string line; std::getline(ev, line);) r.events.push_back(json::parse(line, nullptr, false));
-  std::istringstream tr(read_text_file(dir + "/trajectory.csv"));
-  std::string header;
-  std::getline(tr, header);
-  const std::vector<std::string> cols = split(header, ',');
-  std::map<std::string, std::size_t> at;
-  for (std::size_t k = 0; k < cols.size(); ++k) at[cols[k]] = k;
-  for (const char* c : {"t_s", "x_m", "y_m", "v_mps", "leg", "phase"})
-    if (!at.count(c)) throw InputError(dir + "/trajectory.csv", 1, std::string("no column ") + c);
-  int line_no = 1;
-  for (std::string line; std::getline(tr, line);) {
-    ++line_no;
-    const std::vector<std::string> c = split(line, ',');
-    try {
-      r.samples.push_back({std::stod(c.at(at["t_s"])), std::stod(c.at(at["x_m"])), std::stod(c.at(at["y_m"])), std::stod(c.at(at["v_mps"])),
-                           std::stoi(c.at(at["leg"])), c.at(at["phase"])});
-    } catch (const std::exception&) {
-      throw InputError(dir + "/trajectory.csv", line_no, "not a trajectory sample");
-    }
-  }
   const std::string index = dir + "/frames/frames.json";
   if (std::filesystem::exists(index)) {
     r.frames = json::parse(read_text_file(index), nullptr, false);
@@ -104,12 +78,10 @@ std::string value_text(const json& v) {
   return v.dump();
 }
 
-bool passed(const json& m) {
-  const json& e = m.value("expectations", json::array());
-  if (e.empty()) return m.value("completed", false);
-  for (const json& v : e)
-    if (v.value("passed", false) == v.value("must_fail", false)) return false;
-  return true;
+// by its expectations, or without any by whether it completed (as romie run and romie check judge)
+bool passed(const RunFiles& r) {
+  if (r.verdicts.empty()) return r.metrics.value("completed", false);
+  return std::all_of(r.verdicts.begin(), r.verdicts.end(), [](const Verdict& v) { return v.ok(); });
 }
 
 // the frame of each (kind, site) and of each time, for links
@@ -173,20 +145,21 @@ std::string metrics_rows(const json& m) {
 std::string plots(const RunFiles& r) {
   // cumulative distance and speed against time, thinned to at most about 1500 points
   svg::Series dist{"distance driven", {}, {}, "#1f4fbf", ""}, speed{"speed", {}, {}, "#d9531e", ""};
-  const std::size_t every = std::max<std::size_t>(1, r.samples.size() / 1500);
+  const std::vector<SceneSample>& samples = r.scene.trajectory;
+  const std::size_t every = std::max<std::size_t>(1, samples.size() / 1500);
   double d = 0;
   std::map<int, double> driven_by_leg;
   std::map<std::string, double> budget;
-  for (std::size_t k = 0; k < r.samples.size(); ++k) {
-    const Sample& s = r.samples[k];
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const SceneSample& s = samples[k];
     if (k > 0) {
-      const Sample& p = r.samples[k - 1];
+      const SceneSample& p = samples[k - 1];
       const double step = std::hypot(s.x - p.x, s.y - p.y);
       d += step;
       driven_by_leg[s.leg] += step;
       budget[p.phase] += s.t - p.t;
     }
-    if (k % every == 0 || k + 1 == r.samples.size()) {
+    if (k % every == 0 || k + 1 == samples.size()) {
       dist.x.push_back(s.t / 3600), dist.y.push_back(d);
       speed.x.push_back(s.t / 3600), speed.y.push_back(s.v);
     }
@@ -251,7 +224,7 @@ std::string run_report_html(const std::string& dir) {
   const RunFiles r = load(dir);
   const json& m = r.metrics;
   const FrameLinks links = links_of(r);
-  const bool ok = passed(m);
+  const bool ok = passed(r);
   std::ostringstream h;
   h << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>ROMIE run: " << escape(r.scene.name) << "</title>" << kStyle << "</head><body>";
   h << "<h1>" << escape(r.scene.name) << " <span class=\"badge " << (ok ? "pass\">PASS" : "fail\">FAIL") << "</span></h1>";
@@ -276,16 +249,12 @@ std::string run_report_html(const std::string& dir) {
   // metrics and expectations
   h << "<h2 id=\"metrics\">Metrics</h2><table>" << metrics_rows(m) << "</table>";
   h << "<h2 id=\"expectations\">Expectations</h2>";
-  const json& ex = m.value("expectations", json::array());
-  if (ex.empty()) h << "<p>The scenario sets none; it passes by completing.</p>";
+  if (r.verdicts.empty()) h << "<p>The scenario sets none; it passes by completing.</p>";
   else {
     h << "<table><tr><th>expectation</th><th>bound</th><th>value</th><th>verdict</th></tr>";
-    for (const json& v : ex) {
-      const bool held = v.value("passed", false), must_fail = v.value("must_fail", false);
-      h << "<tr class=\"" << (held != must_fail ? "pass" : "fail") << "\"><td>" << escape(v.value("name", "")) << "</td><td>" << (must_fail ? "must fail: " : "")
-        << escape(v.value("expected", "")) << "</td><td class=\"num\">" << escape(v.value("actual", "")) << "</td><td>" << (held != must_fail ? "pass" : "FAIL")
-        << "</td></tr>";
-    }
+    for (const Verdict& v : r.verdicts)
+      h << "<tr class=\"" << (v.ok() ? "pass" : "fail") << "\"><td>" << escape(v.name) << "</td><td>" << (v.must_fail ? "must fail: " : "") << escape(v.expected)
+        << "</td><td class=\"num\">" << escape(v.actual) << "</td><td>" << (v.ok() ? "pass" : "FAIL") << "</td></tr>";
     h << "</table>";
   }
   // sites in the order they were handled
@@ -338,7 +307,7 @@ std::string comparison_report_html(const std::vector<std::string>& dirs) {
   for (const auto& c : cols) h << "<th>" << c.second << "</th>";
   h << "</tr>";
   for (const RunFiles& r : runs) {
-    h << "<tr><td><code>" << escape(r.dir) << "</code><br>" << escape(r.scene.name) << "</td><td class=\"" << (passed(r.metrics) ? "pass\">PASS" : "fail\">FAIL")
+    h << "<tr><td><code>" << escape(r.dir) << "</code><br>" << escape(r.scene.name) << "</td><td class=\"" << (passed(r) ? "pass\">PASS" : "fail\">FAIL")
       << "</td>";
     for (const auto& c : cols) {
       const json v = r.metrics.value(c.first, json()), first = runs[0].metrics.value(c.first, json());
@@ -362,16 +331,14 @@ std::string summary_markdown(const std::string& dir) {
   const RunFiles r = load(dir);
   const json& m = r.metrics;
   std::ostringstream s;
-  s << "## " << r.scene.name << ": " << (passed(m) ? "PASS" : "FAIL") << "\n\n| metric | value |\n|---|---|\n";
+  s << "## " << r.scene.name << ": " << (passed(r) ? "PASS" : "FAIL") << "\n\n| metric | value |\n|---|---|\n";
   for (const char* k : {"completed", "end_reason", "time_to_complete_s", "drill_stops", "sites_total", "sites_skipped", "sites_not_reached",
                         "collisions", "min_clearance_m", "distance_driven_m", "planned_length_m", "replans", "wall_time_s"})
     if (m.contains(k)) s << "| " << k << " | " << value_text(m[k]) << " |\n";
-  const json& ex = m.value("expectations", json::array());
-  if (!ex.empty()) {
+  if (!r.verdicts.empty()) {
     s << "\n| expectation | bound | value | verdict |\n|---|---|---|---|\n";
-    for (const json& v : ex)
-      s << "| " << v.value("name", "") << " | " << (v.value("must_fail", false) ? "must fail: " : "") << v.value("expected", "") << " | "
-        << v.value("actual", "") << " | " << (v.value("passed", false) != v.value("must_fail", false) ? "pass" : "**FAIL**") << " |\n";
+    for (const Verdict& v : r.verdicts)
+      s << "| " << v.name << " | " << (v.must_fail ? "must fail: " : "") << v.expected << " | " << v.actual << " | " << (v.ok() ? "pass" : "**FAIL**") << " |\n";
   }
   const json& sites = m.value("sites", json::array());
   std::string not_drilled;

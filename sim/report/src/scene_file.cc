@@ -199,7 +199,8 @@ Scene read_scene(const std::string& dir) {
       if (cols[k] == name) return k;
     throw InputError(traj_path, 1, "no column " + name);
   };
-  const std::size_t ct = col("t_s"), cx = col("x_m"), cy = col("y_m"), cyaw = col("yaw_rad"), cphase = col("phase");
+  const std::size_t ct = col("t_s"), cx = col("x_m"), cy = col("y_m"), cyaw = col("yaw_rad"), cv = col("v_mps"), cleg = col("leg"),
+                    cphase = col("phase");
   line_no = 1;
   for (std::string line; std::getline(traj, line);) {
     ++line_no;
@@ -207,9 +208,9 @@ Scene read_scene(const std::string& dir) {
     if (cells.size() < cols.size() - 1) throw InputError(traj_path, line_no, "has " + std::to_string(cells.size()) + " fields, the header " + std::to_string(cols.size()));
     try {
       scene.trajectory.push_back({std::stod(cells.at(ct)), std::stod(cells.at(cx)), std::stod(cells.at(cy)), std::stod(cells.at(cyaw)),
-                                  cells.at(cphase) == "drilling"});
+                                  std::stod(cells.at(cv)), std::stoi(cells.at(cleg)), cells.at(cphase)});
     } catch (const std::exception&) {
-      throw InputError(traj_path, line_no, "not a number where t_s, x_m, y_m or yaw_rad should be");
+      throw InputError(traj_path, line_no, "not a trajectory sample (t_s, x_m, y_m, yaw_rad, v_mps, leg, phase)");
     }
   }
   return scene;
