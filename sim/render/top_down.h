@@ -40,6 +40,11 @@ TopDownView overview_view(const Scene& scene, int width_px, int height_px);
 // about 60 m across, centred on the robot at `t`
 TopDownView follow_view(const Scene& scene, double t, int width_px, int height_px);
 
+// "t = 1:51:56 (6717 s simulated)", as frames caption their time
+std::string frame_clock(double t);
+// the caption panel at a frame's top left: a title line over a line of detail, sized to the frame
+void draw_caption(Image& img, const std::string& title, const std::string& detail);
+
 // the frame, with its caption (`title` and the time), labels, legend and scale bar
 Image render_top_down(GlContext& gl, const Scene& scene, double t, const TopDownView& view, const std::string& title = "");
 

@@ -196,17 +196,7 @@ Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, c
   gl.glFinish();
   Image img = ctx.read_frame();
 
-  // the caption
-  const int small = std::max(11, h / 60), big = std::max(13, h / 45), pad = big / 2;
-  const TextPainter label(frame_font(), small), caption(frame_font(), big);
-  const long secs = static_cast<long>(t);
-  char when[96];
-  std::snprintf(when, sizeof when, "t = %ld:%02ld:%02ld (%.0f s simulated)%s", secs / 3600, secs / 60 % 60, secs % 60, t, pose.drilling() ? "   drilling" : "");
-  const std::string line1 = (title.empty() ? scene.name : title) + " - chase view";
-  const int wbox = std::max(caption.width(line1), label.width(when)) + 2 * pad;
-  fill_rect(img, 0, 0, wbox, pad * 2 + big + small + pad, palette::kPanel, 225);
-  caption.draw(img, pad, pad + big, line1, palette::kText);
-  label.draw(img, pad, pad + big + small + pad / 2, when, palette::kText);
+  draw_caption(img, (title.empty() ? scene.name : title) + " - chase view", frame_clock(t) + (pose.drilling() ? "   drilling" : ""));
   return img;
 }
 

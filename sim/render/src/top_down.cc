@@ -52,6 +52,22 @@ double grid_step(double width_m) {
 
 double grid_step_m(const TopDownView& view) { return grid_step(view.width_m); }
 
+std::string frame_clock(double t) {
+  const long s = static_cast<long>(t);
+  char out[64];
+  std::snprintf(out, sizeof out, "t = %ld:%02ld:%02ld (%.0f s simulated)", s / 3600, s / 60 % 60, s % 60, t);
+  return out;
+}
+
+void draw_caption(Image& img, const std::string& title, const std::string& detail) {
+  const int small = std::max(11, img.height / 60), big = std::max(13, img.height / 45), pad = big / 2;
+  const TextPainter label(frame_font(), small), caption(frame_font(), big);
+  const int w = std::max(caption.width(title), label.width(detail)) + 2 * pad;
+  fill_rect(img, 0, 0, w, pad * 2 + big + small + pad, palette::kPanel, 225);
+  caption.draw(img, pad, pad + big, title, palette::kText);
+  label.draw(img, pad, pad + big + small + pad / 2, detail, palette::kText);
+}
+
 namespace palette {
 Rgb8 of_status(const std::string& status) {
   if (status == "drilled") return kDrilled;
@@ -101,13 +117,6 @@ namespace {
 // a site's disc: a metre, or 7 pixels where a metre is less
 double site_radius_m(const TopDownView& v) { return std::max(1.0, 7 * v.metres_per_px()); }
 
-std::string clock_text(double t) {
-  const long s = static_cast<long>(t);
-  char out[64];
-  std::snprintf(out, sizeof out, "t = %ld:%02ld:%02ld (%.0f s simulated)", s / 3600, s / 60 % 60, s % 60, t);
-  return out;
-}
-
 std::string metres_text(double m) {
   char out[32];
   if (m >= 1000) std::snprintf(out, sizeof out, "%g km", m / 1000);
@@ -117,8 +126,8 @@ std::string metres_text(double m) {
 
 // caption, site labels, legend and scale bar, drawn into the read-back image
 void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, const std::string& title) {
-  const int small = std::max(11, v.height_px / 60), big = std::max(13, v.height_px / 45);
-  const TextPainter label(frame_font(), small), caption(frame_font(), big);
+  const int small = std::max(11, v.height_px / 60), big = std::max(13, v.height_px / 45), pad = big / 2;
+  const TextPainter label(frame_font(), small);
   // site labels beside their discs, on a pale patch so lines under them do not hide them
   const double r_px = site_radius_m(v) / v.metres_per_px();
   for (const SceneSite& s : scene.sites) {
@@ -134,13 +143,9 @@ void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, co
     const std::string st = scene.status_at(static_cast<int>(i), t);
     drilled += st == "drilled", skipped += st == "skipped";
   }
-  const std::string line1 = (title.empty() ? scene.name : title) + " - " + v.camera + " view";
-  const std::string line2 = clock_text(t) + "   " + std::to_string(drilled) + " of " + std::to_string(scene.sites.size()) + " drilled, " +
-                            std::to_string(skipped) + " skipped";
-  const int pad = big / 2, w = std::max(caption.width(line1), label.width(line2)) + 2 * pad;
-  fill_rect(img, 0, 0, w, pad * 2 + big + small + pad, palette::kPanel, 225);
-  caption.draw(img, pad, pad + big, line1, palette::kText);
-  label.draw(img, pad, pad + big + small + pad / 2, line2, palette::kText);
+  draw_caption(img, (title.empty() ? scene.name : title) + " - " + v.camera + " view",
+               frame_clock(t) + "   " + std::to_string(drilled) + " of " + std::to_string(scene.sites.size()) + " drilled, " +
+                   std::to_string(skipped) + " skipped");
   // legend, bottom left
   const std::vector<std::pair<Rgb8, std::string>> keys = {{palette::kToDo, "site to do"},        {palette::kDrilled, "drilled"},
                                                           {palette::kSkipped, "skipped"},        {palette::kNotReached, "not reached"},
