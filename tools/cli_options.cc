@@ -1,6 +1,7 @@
 #include "tools/cli_options.h"
 
 #include <sched.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -10,6 +11,22 @@
 #include "common/input_error.h"
 
 namespace romie::tools {
+
+namespace {
+
+std::atomic<bool> stop_requested{false};  // lock-free: a signal handler sets it
+extern "C" void on_stop_signal(int) { stop_requested.store(true); }
+
+}  // namespace
+
+const std::atomic<bool>& catch_stop_signals() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  return stop_requested;
+}
 
 const CLI::Validator kFinite(
     [](std::string& v) {

@@ -1,6 +1,7 @@
 // What the subcommands of `romie` share: exit codes, option checks and the Q-learners' options.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -26,6 +27,10 @@ extern const CLI::Validator kFinite;
 // a seed is a whole number from 0 to 2^64 - 1: the unsigned parse would wrap "-1" round to
 // 2^64 - 1, and clamp larger numbers to it
 extern const CLI::Validator kSeed;
+
+// from the first call on, SIGINT and SIGTERM set the returned flag instead of ending the process
+// (romie run then ends its run cleanly and writes it; romie check starts no more children)
+const std::atomic<bool>& catch_stop_signals();
 
 // the budget options romie plan and romie bench-plan share
 void check_budget(double time_limit, long effort);

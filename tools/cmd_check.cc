@@ -3,7 +3,6 @@
 // scenario and `N passed, M failed`, and writes check.json (and --junit FILE). --repeat N runs
 // each N times and fails it when their records differ; --shard I/N runs a slice of the list;
 // --list prints the list (--json for a CI matrix). Exit: 0 passed, 1 failed, 2 bad input, 3 crashed.
-#include <signal.h>
 
 #include <atomic>
 #include <deque>
@@ -38,9 +37,6 @@ struct CheckArgs {
   int jobs = 0, repeat = 1;
   bool list = false, json = false, render = false;
 };
-
-std::atomic<bool> stop_requested{false};
-extern "C" void on_check_signal(int) { stop_requested.store(true); }
 
 // a run of one scenario: the first (k = 1) writes OUT/<name>, a repeat k writes OUT/<name>@k
 // ('@' is not allowed in names, so no scenario's directory can be another's repeat)
@@ -140,11 +136,7 @@ int run_check(const CheckArgs& a) {
   const int jobs = threads_to_use(a.jobs);
   check_out_folder(a.out);
 
-  struct sigaction sa = {};
-  sa.sa_handler = on_check_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  const std::atomic<bool>& stop_requested = catch_stop_signals();
 
   const std::string self = own_executable();
   std::vector<std::vector<ChildExit>> exits(list.size());

@@ -1,6 +1,5 @@
 // romie run SCENARIO: run a mission headlessly into its run directory; exit 1 if not completed.
 // --dry-run checks and places everything and says what would run, without running it.
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,19 +26,6 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   bool no_render = false, quiet = false, dry_run = false;
 };
-
-std::atomic<bool> interrupted{false};  // lock-free: a signal handler may set it
-
-extern "C" void on_stop_signal(int) { interrupted.store(true); }
-
-// SIGINT and SIGTERM end the run cleanly (end_reason interrupted, the directory written)
-void catch_stop_signals() {
-  struct sigaction sa = {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
 
 int dry_run(const sim::Scenario& scenario, std::uint64_t seed, const std::string& out,
             const std::vector<sim::SiteConflict>& conflicts, const std::vector<sim::Obstacle>& obstacles) {
@@ -76,7 +62,8 @@ std::string gl_backend(const RunArgs& a) {
 }
 
 int run_scenario(const RunArgs& a) {
-  catch_stop_signals();  // from the start: a stop while the scenario loads still ends in a record
+  // from the start: a stop while the scenario loads still ends in a record
+  const std::atomic<bool>& interrupted = catch_stop_signals();
   const sim::Scenario scenario = sim::load_scenario(a.scenario);
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   const std::string out = a.out.empty() ? "out/" + scenario.name : a.out;
