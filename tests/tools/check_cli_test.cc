@@ -16,6 +16,7 @@
 #include <pugixml.hpp>
 
 #include "temp_files.h"
+#include "tools/romie_process.h"
 
 namespace {
 
@@ -23,16 +24,8 @@ namespace fs = std::filesystem;
 using romie::testing::read_file;
 using romie::testing::TempDir;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result romie(const std::string& args, const TempDir& dir, const std::string& tag) {
-  const std::string out = dir.path(tag + ".out"), err = dir.path(tag + ".err");
-  const int status = std::system((std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
-}
+using Result = romie::testing::RomieResult;
+using romie::testing::romie;
 
 // a bundled scenario copied into `dir` with its paths made absolute, `edit` appended
 std::string scenario(const TempDir& dir, const std::string& name, const std::string& edit = "", const std::string& as = "") {

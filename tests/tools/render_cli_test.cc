@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "temp_files.h"
+#include "tools/romie_process.h"
 
 namespace {
 
@@ -17,16 +18,8 @@ namespace fs = std::filesystem;
 using romie::testing::read_file;
 using romie::testing::TempDir;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result romie(const std::string& args, const TempDir& dir) {
-  const std::string out = dir.path("out.txt"), err = dir.path("err.txt");
-  const int status = std::system((std::string(ROMIE_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
-}
+using Result = romie::testing::RomieResult;
+using romie::testing::romie;
 
 const std::string kBlocked = ROMIE_SOURCE_DIR "/scenarios/blocked-site.yaml";
 
