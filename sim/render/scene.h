@@ -49,13 +49,18 @@ struct Scene {
   std::vector<SceneSample> trajectory;
   double front = 0.6, rear = -0.6, half_width = 0.5;    // the robot's footprint about base_link
   std::vector<SceneShape> robot;                        // for the perspective camera
-  double auger_drop_m = 0;
+  double auger_drop_m = 0;                              // the auger's stroke
+  double auger_feed_s = 0;                              // the time it takes to lower (or raise) it
+  std::vector<std::pair<double, double>> drill_stops;   // each stop's drill_start and drill_end times
   double end_t = 0;                                     // the run's last simulated time
 
   // the robot's recorded pose at t: the last sample at or before it
   SceneSample pose_at(double t) const;
   // "to_do", "drilled", "skipped" or "not_reached": what site i was at time t
   std::string status_at(int i, double t) const;
+  // how far the auger is lowered at t: down at its feed speed from drill_start, at the bottom of
+  // its stroke while drilling, up again before drill_end (as the mission holds the clock)
+  double auger_extension(double t) const;
 };
 
 // a polyline cut into dashes of `dash` with gaps of `gap` (same units), as line segments

@@ -186,10 +186,10 @@ Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, c
     prism(gl, ring, 0, o.top, palette::kObstacle);
   }
 
-  // the robot from its shapes; the auger lowered while drilling
+  // the robot from its shapes; the auger as far down as it is at t
   const Eigen::Isometry3d base = Eigen::Translation3d(pose.x, pose.y, 0) * Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ());
   for (const SceneShape& s : scene.robot) {
-    const Eigen::Isometry3d drop = Eigen::Isometry3d(Eigen::Translation3d(0, 0, s.auger && pose.drilling() ? -scene.auger_drop_m : 0));
+    const Eigen::Isometry3d drop = Eigen::Isometry3d(Eigen::Translation3d(0, 0, s.auger ? -scene.auger_extension(t) : 0));
     const Rgb8 c = s.auger ? Rgb8{70, 70, 80} : s.kind == SceneShape::Kind::Cylinder ? Rgb8{40, 40, 40} : palette::kRobot;
     robot_shape(gl, s, base * drop * s.pose, c);
   }

@@ -17,6 +17,15 @@ std::string Scene::status_at(int i, double t) const {
   return s.status;
 }
 
+double Scene::auger_extension(double t) const {
+  for (const auto& [start, end] : drill_stops) {
+    if (t < start || t > end) continue;
+    if (!(auger_feed_s > 0)) return auger_drop_m;
+    return auger_drop_m * std::clamp(std::min(t - start, end - t) / auger_feed_s, 0.0, 1.0);
+  }
+  return 0;
+}
+
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> dashes(const std::vector<Eigen::Vector3d>& line, double dash, double gap) {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
   if (!(dash > 0) || !(gap >= 0)) return out;

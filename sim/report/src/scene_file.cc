@@ -96,6 +96,7 @@ nlohmann::json scene_json(const Scenario& s, const RunRecord& run) {
   return {{"format", 1},
           {"robot_shapes", robot_shapes(s.robot)},
           {"auger_drop_m", to_mm(s.robot.auger.stroke_m)},
+          {"auger_feed_s", to_ms(s.robot.auger.feed_speed_mps > 0 ? s.robot.auger.stroke_m / s.robot.auger.feed_speed_mps : 0.0)},
           {"sites", sites},
           {"obstacles", obstacles},
           {"robot_footprint_m", {{"front", to_mm(f.front)}, {"rear", to_mm(f.rear)}, {"half_width", to_mm(f.half_width())}}},
@@ -153,6 +154,7 @@ Scene read_scene(const std::string& dir) {
       scene.robot.push_back(sh);
     }
     scene.auger_drop_m = sj.at("auger_drop_m").get<double>();
+    scene.auger_feed_s = sj.value("auger_feed_s", 0.0);  // scene.json before it: the auger drops at once
     const nlohmann::json& f = sj.at("robot_footprint_m");
     scene.front = f.at("front").get<double>(), scene.rear = f.at("rear").get<double>(), scene.half_width = f.at("half_width").get<double>();
     return 0;
@@ -168,7 +170,7 @@ Scene read_scene(const std::string& dir) {
     }
     return 0;
   });
-  // the first plan's order
+  // the first plan's order, and the drill stops' times
   const std::string events_path = dir + "/events.jsonl";
   std::istringstream events(read_text_file(events_path));
   int line_no = 0;
@@ -176,7 +178,12 @@ Scene read_scene(const std::string& dir) {
     ++line_no;
     const nlohmann::json e = nlohmann::json::parse(line, nullptr, false);
     if (!e.is_object()) throw InputError(events_path, line_no, "not a JSON object");
-    if (e.value("type", nlohmann::json()).is_string() && e["type"] == "plan") {
+    const nlohmann::json type = e.value("type", nlohmann::json());
+    if ((type == "drill_start" || type == "drill_end") && e.value("t", nlohmann::json()).is_number()) {
+      if (type == "drill_start") scene.drill_stops.emplace_back(e["t"].get<double>(), scene.end_t);
+      else if (!scene.drill_stops.empty()) scene.drill_stops.back().second = e["t"].get<double>();
+    }
+    if (type == "plan" && scene.planned_order.empty()) {
       field(events_path, line_no, "order", [&] {
         for (const nlohmann::json& k : e.at("order")) {
           const int site = k.get<int>();
@@ -185,7 +192,6 @@ Scene read_scene(const std::string& dir) {
         }
         return 0;
       });
-      break;
     }
   }
   // the trajectory: t_s, x_m, y_m, yaw_rad by their header's names

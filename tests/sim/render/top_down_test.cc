@@ -159,6 +159,29 @@ TEST(Frames, TheChaseCameraSeesTheRobotAndTheSitesInTheirColours) {
   EXPECT_EQ(png_bytes(render_chase(*ctx, b.scene, t, 1280, 720)), png_bytes(img));
 }
 
+TEST(Frames, TheAugerGoesDownAndUpAtItsFeedSpeedDuringEachDrillStop) {
+  const BlockedRun& b = blocked();
+  const Scene& s = b.scene;
+  ASSERT_EQ(s.drill_stops.size(), 5u);  // five drilled, one skipped
+  const double stroke = s.auger_drop_m, feed = s.auger_feed_s;
+  ASSERT_GT(stroke, 0);
+  ASSERT_NEAR(feed, b.scenario.robot.auger.stroke_m / b.scenario.robot.auger.feed_speed_mps, 1e-3);
+  const auto [start, end] = s.drill_stops[0];
+  EXPECT_NEAR(end - start, 2 * feed + b.scenario.mission.drill_time_s, 1e-3);
+  EXPECT_EQ(s.auger_extension(start - 1), 0);
+  EXPECT_NEAR(s.auger_extension(start + feed / 2), stroke / 2, 1e-6);
+  EXPECT_NEAR(s.auger_extension((start + end) / 2), stroke, 1e-9);
+  EXPECT_NEAR(s.auger_extension(end - feed / 4), stroke / 4, 1e-6);
+  EXPECT_EQ(s.auger_extension(end + 1), 0);
+  // the chase camera draws it where it is: the same moment with the auger up (no drill stops
+  // known) is the same frame at the stop's start and another one mid-drill
+  auto ctx = make_gl_context("osmesa");
+  Scene up = s;
+  up.drill_stops.clear();
+  EXPECT_EQ(png_bytes(render_chase(*ctx, s, start, 640, 360)), png_bytes(render_chase(*ctx, up, start, 640, 360)));
+  EXPECT_NE(png_bytes(render_chase(*ctx, s, (start + end) / 2, 640, 360)), png_bytes(render_chase(*ctx, up, (start + end) / 2, 640, 360)));
+}
+
 TEST(Frames, DashesCarryTheirPhaseAcrossVerticesAndAlwaysEnd) {
   const auto d = dashes({{0, 0, 0}, {4, 0, 0}, {4, 6, 0}}, 2, 1);
   // along the 10 m: dashes [0,2], [3,5] (round the corner at 4), [6,8], [9,10]
