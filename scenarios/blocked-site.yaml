@@ -11,6 +11,8 @@ mission:
   time_cap_s: 3000
 # measured 2026-12-23 (seed 1): 5 drilled, site 3 skipped (enclosed), 481.3 s, no collision,
 # 94.3 m driven of 90.2 planned, 0.21 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 5 of
+# 6 drilled, 1 skipped, 0 collisions, 483.1 s, 94.7 m driven, 0.22 m closest
 expect:
   drill_stops: {eq: 5}
   sites_skipped: {eq: 1}
@@ -21,3 +23,5 @@ expect:
   sites:
     3: {status: skipped, cause: enclosed}
     others: drilled
+# frames show what the robot knew: its OctoMap and its last lidar scan
+snapshots: {overlays: [map, lidar]}

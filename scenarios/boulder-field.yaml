@@ -11,6 +11,8 @@ mission:
   time_cap_s: 5000
 # measured 2026-12-23 (seed 1): 7 of 7 drilled in 885.9 s, no collision, 271.4 m driven of 268.0
 # planned, 0.26 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 7 of
+# 7 drilled, 0 skipped, 0 collisions, 885.5 s, 271.4 m driven, 0.25 m closest
 expect:
   drill_stops: {eq: 7}
   collisions: {max: 0}

@@ -12,6 +12,8 @@ mission:
 # measured 2026-12-23 (seed 1): 3 of 3 drilled in 207.2 s through the corridor, no collision,
 # 42.2 m driven of 42.7 planned (round an end of the barrier would be over 160 m), 0.42 m closest;
 # bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 3 of
+# 3 drilled, 0 skipped, 0 collisions, 204.3 s, 42.2 m driven, 0.41 m closest
 expect:
   drill_stops: {eq: 3}
   collisions: {max: 0}

@@ -12,6 +12,8 @@ mission:
 # measured 2026-12-23 (seed 1): site 2 skipped (enclosed) after one look round the pen, the other
 # four drilled in 415.3 s with one re-plan, no collision, 74.5 m driven, 0.29 m closest; bounds
 # with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 4 of
+# 5 drilled, 1 skipped, 0 collisions, 401.0 s, 73.0 m driven, 0.22 m closest
 expect:
   drill_stops: {eq: 4}
   sites_skipped: {eq: 1}

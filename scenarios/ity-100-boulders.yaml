@@ -10,6 +10,8 @@ mission:
   time_cap_s: 100000
 # measured 2026-12-23 (seed 1): 100 of 100 drilled in 34472 s, no collision, 25247 m driven of
 # 25263 m planned, 0.29 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 100
+# of 100 drilled, 0 skipped, 0 collisions, 34482.5 s, 25247.5 m driven, 0.28 m closest
 expect:
   drill_stops: {eq: 100}
   collisions: {max: 0}

@@ -10,6 +10,8 @@ mission:
   time_cap_s: 30000
 # measured 2026-12-23 (seed 1): 20 of 20 drilled in 12873 s, no collision, 12224 m driven of
 # 12226 m planned, 0.36 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 20
+# of 20 drilled, 0 skipped, 0 collisions, 12866.6 s, 12224.0 m driven, 3.03 m closest
 expect:
   drill_stops: {eq: 20}
   collisions: {max: 0}

@@ -12,6 +12,8 @@ mission:
   time_cap_s: 3600
 # measured 2026-12-23 (seed 1): 6 drilled, 14 not reached, ended at the cap (3600 s), no
 # collision, 3357 m driven; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 6 of
+# 20 drilled, 0 skipped, 0 collisions, ended at 3600.0 s (time_cap), 3357.3 m driven, 5.00 m closest
 expect:
   completed: {eq: false}
   end_reason: {eq: time_cap}

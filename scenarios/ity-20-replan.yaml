@@ -12,6 +12,8 @@ mission:
   time_cap_s: 30000
 # measured 2026-12-23 (seed 1): site 5 skipped (enclosed) at 6003 s, one re-plan of the ten left,
 # 19 drilled in 12770 s, no collision, 12238 m driven, 0.36 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 19
+# of 20 drilled, 1 skipped, 0 collisions, 12788.7 s, 12235.9 m driven, 0.24 m closest
 expect:
   drill_stops: {eq: 19}
   sites_skipped: {eq: 1}

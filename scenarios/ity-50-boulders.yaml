@@ -10,6 +10,8 @@ mission:
   time_cap_s: 60000
 # measured 2026-12-23 (seed 1): 50 of 50 drilled in 21759 s, no collision, 18048 m driven of
 # 18056 m planned, 0.33 m closest; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 50
+# of 50 drilled, 0 skipped, 0 collisions, 21758.2 s, 18047.8 m driven, 0.33 m closest
 expect:
   drill_stops: {eq: 50}
   collisions: {max: 0}

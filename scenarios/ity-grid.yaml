@@ -19,6 +19,8 @@ mission:
 # measured 2026-12-23 (seed 1): 20 grid sites (22 cells' centres inside the block; the core
 # yard's hole and the pit leave one out each), all drilled in 2470 s, no collision, 1185 m driven of
 # 1190 m planned; bounds with a stated margin
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 20
+# of 20 drilled, 0 skipped, 0 collisions, 2470.9 s, 1185.1 m driven, 3.98 m closest
 expect:
   sites_total: {eq: 20}
   drill_stops: {eq: 20}

@@ -15,6 +15,8 @@ sensing: {lidar_layers: 1}
 # measured 2026-12-23 (seed 1): 6 collisions, 3 of 7 drilled (4 skipped stuck after 12
 # recoveries), 708.4 s; with four rings the same field gives no collision and 7 of 7
 # (boulder-field.yaml). The two must_fail bounds are what a working lidar would meet.
+# re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 3 of
+# 7 drilled, 4 skipped, 6 collisions, 703.4 s, 217.0 m driven, -0.01 m closest
 expect:
   collisions: {max: 0, must_fail: true}
   drill_stops: {eq: 7, must_fail: true}

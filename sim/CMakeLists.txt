@@ -44,6 +44,7 @@ add_library(romie_sim_mission
   mission/src/site_checks.cc
   mission/src/site_grid_file.cc
   mission/src/site_outcome.cc
+  mission/src/snapshot_settings.cc
 )
 add_library(romie::sim_mission ALIAS romie_sim_mission)
 target_link_libraries(romie_sim_mission
@@ -83,6 +84,8 @@ add_library(romie_sim_report
   report/src/html_report.cc
   report/src/junit.cc
   report/src/map_geojson.cc
+  report/src/overlay_file.cc
+  report/src/overlay_recorder.cc
   report/src/progress.cc
   report/src/records_diff.cc
   report/src/run_directory.cc
@@ -90,7 +93,7 @@ add_library(romie_sim_report
   report/src/svg_plot.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)
-target_link_libraries(romie_sim_report PUBLIC romie::sim_mission romie::sim_render PRIVATE pugixml::pugixml)
+target_link_libraries(romie_sim_report PUBLIC romie::sim_mission romie::sim_render PRIVATE pugixml::pugixml octomap::octomap)
 
 add_library(romie_sim INTERFACE)
 add_library(romie::sim ALIAS romie_sim)

@@ -2,7 +2,8 @@
 // scene.json), without physics: the run's own schedule and cameras, or other cameras (--camera)
 // and a frame every S simulated seconds (--every). The same camera and time give the same PNG as
 // the live run's. Frames go to RUNDIR/frames/ and are listed in frames/frames.json; report.html
-// is written again to show them.
+// is written again to show them. The map and lidar overlays were recorded by the live run at its
+// own frames' times (overlays/), so frames at other times are drawn without them, and it says so.
 #include <iostream>
 #include <memory>
 
@@ -29,15 +30,19 @@ int run_render(const RenderArgs& a) {
   if (!a.cameras.empty()) n.cameras = a.cameras;
   if (a.every_s != 0) {
     if (!(a.every_s >= 1)) throw InputError("--every", 0, "must be at least 1 simulated second");
-    n = {n.cameras, n.width, n.height, true, 0, false, false, true, a.every_s};  // start, every S, end
+    n = {n.cameras, n.width, n.height, true, 0, false, false, true, a.every_s, n.overlays};  // start, every S, end
   }
   const std::vector<sim::FrameTime> times = sim::frame_times(n, a.run_dir);
   const std::unique_ptr<sim::GlContext> gl = sim::make_gl_context(a.gl);
   const std::vector<sim::FrameFile> made = sim::render_frames(*gl, a.run_dir, times, n.cameras, n.width, n.height);
   // the report shows the frames the directory now holds
   write_file_atomically(a.run_dir + "/report.html", sim::run_report_html(a.run_dir), a.run_dir);
-  for (const sim::FrameFile& f : made) std::cout << f.file << "\n";
+  std::size_t bare = 0;
+  for (const sim::FrameFile& f : made) std::cout << f.file << "\n", bare += !f.overlay;
   std::cerr << "romie render: " << made.size() << " frames into " << a.run_dir << "/frames (" << gl->backend() << ", " << gl->renderer() << ")\n";
+  // overlays exist only where the live run recorded them
+  if (!n.overlays.empty() && bare > 0)
+    std::cerr << "romie render: " << bare << " of these frames show no map or lidar overlay: the run recorded them only at its own frames' times\n";
   return 0;
 }
 

@@ -21,7 +21,8 @@ class RunObserver {
   }
   // simulated seconds between on_time calls; 0 (the default): none
   virtual double period_s() const { return 0; }
-  // once each period_s of simulated time, after the physics step or hold that reached it
+  // once for each multiple k * period_s of simulated time, after the physics step or hold that
+  // reached it (one call when a hold passes several)
   virtual void on_time(const RunState& state) { (void)state; }
 };
 

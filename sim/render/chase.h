@@ -12,7 +12,9 @@
 
 namespace romie::sim {
 
-Image render_chase(GlContext& gl, const Scene& scene, double t, int width_px, int height_px, const std::string& title = "");
+// with `overlay`, the robot's map as voxel cubes and the lidar's returns as points
+Image render_chase(GlContext& gl, const Scene& scene, double t, int width_px, int height_px, const std::string& title = "",
+                   const SceneOverlay* overlay = nullptr);
 
 // where a world point lands in that frame (column, row from the top)
 Eigen::Vector2d chase_pixel(const Scene& scene, double t, int width_px, int height_px, const Eigen::Vector3d& point);

@@ -29,7 +29,7 @@ class RenderError : public std::runtime_error {
   X(glBlendFunc) X(glHint) X(glLineWidth) X(glMatrixMode) X(glLoadIdentity) X(glOrtho) X(glFrustum)  \
   X(glPushMatrix) X(glPopMatrix) X(glTranslated) X(glRotated) X(glScaled) X(glMultMatrixd)           \
   X(glBegin) X(glEnd) X(glVertex2d) X(glVertex3d) X(glNormal3d) X(glColor4ub) X(glDepthFunc)         \
-  X(glDepthMask) X(glPolygonOffset) X(glShadeModel) X(glLightfv) X(glLightModelfv)                   \
+  X(glDepthMask) X(glPolygonOffset) X(glShadeModel) X(glLightfv) X(glLightModelfv) X(glPointSize)   \
   X(glColorMaterial) X(glPixelStorei) X(glReadPixels) X(glFinish) X(glLineStipple)                   \
   X(glGenFramebuffers) X(glBindFramebuffer) X(glDeleteFramebuffers) X(glCheckFramebufferStatus)      \
   X(glGenRenderbuffers) X(glBindRenderbuffer) X(glDeleteRenderbuffers)                               \

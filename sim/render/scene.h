@@ -41,6 +41,19 @@ struct SceneShape {
   bool auger = false;                                       // lowered by auger_drop_m while drilling
 };
 
+// what the robot knew at a frame's moment, when the live run recorded it (snapshots.overlays):
+// its OctoMap's occupied voxels and the last lidar scan's returns, in local metres
+struct SceneOverlay {
+  struct Voxel {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double size = 0;
+  };
+  bool map = false, lidar = false;  // which of the two were recorded
+  std::vector<Voxel> occupied;
+  Eigen::Vector3d sensor = Eigen::Vector3d::Zero();      // where the scan was taken from
+  std::vector<Eigen::Vector3d> obstacle_hits, ground_hits;  // beams that met nothing are left out
+};
+
 struct Scene {
   std::string name;
   std::vector<SceneSite> sites;

@@ -1,7 +1,7 @@
 // Top-down orthographic map frames of a run at a simulated time, drawn from its Scene: ground with
 // a metric grid, obstacles' footprints, the planned route (dashed), the driven track up to that
-// time, every site coloured by what it was then and labelled, the robot at its recorded pose, and
-// a caption, a legend and a scale bar a person can read the frame by.
+// time, every site coloured by what it was then and labelled, the robot at its recorded pose,
+// optionally the robot's map and lidar returns then, and a caption, a legend and a scale bar a person can read the frame by.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,6 +18,8 @@ namespace palette {
 constexpr Rgb8 kGround{236, 232, 222}, kGrid{212, 206, 194}, kObstacle{92, 86, 80}, kPlanned{40, 90, 210}, kDriven{25, 25, 25};
 constexpr Rgb8 kToDo{255, 255, 255}, kDrilled{20, 140, 60}, kSkipped{235, 120, 20}, kNotReached{160, 160, 160}, kRobot{200, 20, 150};
 constexpr Rgb8 kText{20, 20, 20}, kPanel{250, 249, 245};
+// overlays: the map's voxels bright on the dark obstacles they outline, lidar hits dark red on them
+constexpr Rgb8 kMapped{250, 205, 0}, kLidarHit{190, 0, 30}, kLidarGround{90, 150, 230};
 Rgb8 of_status(const std::string& status);  // to_do, drilled, skipped, not_reached
 }  // namespace palette
 
@@ -45,7 +47,9 @@ std::string frame_clock(double t);
 // the caption panel at a frame's top left: a title line over a line of detail, sized to the frame
 void draw_caption(Image& img, const std::string& title, const std::string& detail);
 
-// the frame, with its caption (`title` and the time), labels, legend and scale bar
-Image render_top_down(GlContext& gl, const Scene& scene, double t, const TopDownView& view, const std::string& title = "");
+// the frame, with its caption (`title` and the time), labels, legend and scale bar; with
+// `overlay`, what the robot knew then drawn over the obstacles (and keyed in the legend)
+Image render_top_down(GlContext& gl, const Scene& scene, double t, const TopDownView& view, const std::string& title = "",
+                      const SceneOverlay* overlay = nullptr);
 
 }  // namespace romie::sim

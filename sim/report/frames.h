@@ -15,10 +15,12 @@ struct FrameFile {
   double t = 0;
   std::string kind, camera;
   int site = -1;
+  bool overlay = false;  // drawn with the map and lidar recorded at its time
 };
 
 // the frames of `times` by each camera into dir/frames (same names: same frames, replaced), and
-// frames.json updated to list them with those already there; throws RenderError or InputError
+// frames.json updated to list them with those already there; a frame at a time the run recorded
+// overlays for (overlays/) shows them; throws RenderError or InputError
 std::vector<FrameFile> render_frames(GlContext& gl, const std::string& dir, const std::vector<FrameTime>& times,
                                      const std::vector<std::string>& cameras, int width, int height);
 

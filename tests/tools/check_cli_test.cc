@@ -61,7 +61,7 @@ TEST(CliCheck, RunsEachScenarioPrintsALineEachAndWritesJunit) {
   const Result r = romie("check " + dir.path("scenarios") + " --out " + dir.path("out") + " --junit " + dir.path("j.xml") + " --jobs 2", dir, "c");
   EXPECT_EQ(r.code, 2) << r.out << r.err;  // a bad scenario is bad input; the others still ran
   EXPECT_NE(r.out.find("PASS  wall-detour "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("PASS  blocked-site           5/6 drilled, 1 skipped, 0 collisions, sim 481.4 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS  blocked-site           5/6 drilled, 1 skipped, 0 collisions, sim 483.1 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ERROR bad"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bad.yaml:2: world: nowhere.yaml: cannot open"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n2 passed, 0 failed, 1 error\n"), std::string::npos) << r.out;

@@ -46,6 +46,8 @@ TEST(CliRender, FramesDrawnAgainFromTheRecordsEqualTheLiveRunsByteForByte) {
   }
   EXPECT_EQ(follow, 10);  // start, 8 minutes of 481 s, end
   EXPECT_EQ(index.size(), 18u);
+  // the map and lidar overlays exist only at the live run's frame times, and it says so
+  EXPECT_NE(f.err.find("8 of these frames show no map or lidar overlay"), std::string::npos) << f.err;
 }
 
 TEST(CliRender, ADamagedRunDirectoryIsBadInputNamingItsFile) {
@@ -66,6 +68,16 @@ TEST(CliRender, ADamagedRunDirectoryIsBadInputNamingItsFile) {
   const Result bad = romie("render " + run, dir);
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("trajectory.csv:4"), std::string::npos) << bad.err;
+  traj.erase(third + 1, 10);
+  std::ofstream(run + "/trajectory.csv") << traj;
+  ASSERT_EQ(romie("render " + run, dir).code, 0);
+  // an overlay's OctoMap that is not one
+  const std::string bt = run + "/overlays/000157460-map.bt";
+  ASSERT_TRUE(fs::exists(bt));
+  std::ofstream(bt, std::ios::trunc) << "# Octomap OcTree binary file\nid OcTree\nsize 12\nres 0.1\ndata\n\x01";
+  const Result map = romie("render " + run, dir);
+  EXPECT_EQ(map.code, 2);
+  EXPECT_NE(map.err.find("000157460-map.bt"), std::string::npos) << map.err;
   fs::remove(run + "/scene.json");
   const Result gone = romie("render " + run, dir);
   EXPECT_EQ(gone.code, 2);

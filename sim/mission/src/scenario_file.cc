@@ -40,7 +40,7 @@ void check_name(const yaml::Document& doc, const std::string& name) {
 }
 
 void read_snapshots(const yaml::Document& doc, const YAML::Node& node, SnapshotSettings* out) {
-  yaml::reject_unknown_keys(doc, node, {"cameras", "width", "height", "start", "drills", "skips", "collisions", "end", "every_s"}, "snapshots");
+  yaml::reject_unknown_keys(doc, node, {"cameras", "width", "height", "start", "drills", "skips", "collisions", "end", "every_s", "overlays"}, "snapshots");
   SnapshotSettings& s = *out;
   if (node["cameras"].IsDefined()) {
     s.cameras = yaml::texts(doc, node, "snapshots.cameras", true);
@@ -57,14 +57,15 @@ void read_snapshots(const yaml::Document& doc, const YAML::Node& node, SnapshotS
   s.end = yaml::boolean(doc, node, "snapshots.end", s.end);
   s.every_s = yaml::number(doc, node, "snapshots.every_s", s.every_s, 0, 1e7);
   if (s.every_s > 0 && s.every_s < 1) yaml::fail(doc, node["every_s"], "snapshots.every_s", "must be 0 (none) or at least 1 s");
+  if (node["overlays"].IsDefined()) {
+    s.overlays = yaml::texts(doc, node, "snapshots.overlays", false);
+    for (const std::string& o : s.overlays)
+      if (std::find(overlay_names().begin(), overlay_names().end(), o) == overlay_names().end())
+        yaml::fail(doc, node["overlays"], "snapshots.overlays", "unknown overlay '" + excerpt(o) + "' (known: " + joined(overlay_names()) + ")");
+  }
 }
 
 }  // namespace
-
-const std::vector<std::string>& camera_names() {
-  static const std::vector<std::string> names = {"overview", "follow", "chase"};
-  return names;
-}
 
 Scenario load_scenario(const std::string& path) {
   const yaml::Document doc = yaml::load(path);

@@ -99,7 +99,8 @@ void Scheduler::tell_time() {
   for (std::size_t k = 0; k < observers_.size(); ++k) {
     const double period = observers_[k]->period_s();
     if (!(period > 0) || now < next_time_s_[k]) continue;
-    next_time_s_[k] = now + period;
+    // the next multiple of the period from the start: a grid that does not drift by a step a call
+    next_time_s_[k] = (std::floor(now / period) + 1) * period;
     observers_[k]->on_time(state_);
   }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 
 #include "robot/bullet_math.h"
@@ -95,6 +96,9 @@ void Lidar::scan(btCollisionWorld& world, const Eigen::Isometry3d& sensor_pose, 
         const Eigen::Vector3d dir = sensor_pose.linear() * directions_[i];
         const btVector3 from = to_bt(origin), to = to_bt(Eigen::Vector3d(origin + lengths_[i] * dir));
         btCollisionWorld::ClosestRayResultCallback hit(from, to);
+        // GJK, not the default subsimplex cast: that one returns hits on a face's plane metres past
+        // the face's edge for beams running nearly along it (phantom obstacles in the map)
+        hit.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
         btCollisionWorld::rayTestSingle(btTransform(btQuaternion::getIdentity(), from), btTransform(btQuaternion::getIdentity(), to),
                                         const_cast<btCollisionObject*>(s.object), s.object->getCollisionShape(), s.object->getWorldTransform(), hit);
         if (hit.hasHit() && hit.m_closestHitFraction < fractions_[i]) fractions_[i] = hit.m_closestHitFraction;

@@ -104,7 +104,7 @@ Eigen::Matrix4d camera(const SceneSample& pose) {
 
 }  // namespace
 
-Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, const std::string& title) {
+Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, const std::string& title, const SceneOverlay* overlay) {
   const GlFunctions& gl = ctx.gl();
   ctx.begin_frame(w, h);
   gl.glClearColor(0.80f, 0.86f, 0.93f, 1);  // sky
@@ -192,6 +192,29 @@ Image render_chase(GlContext& ctx, const Scene& scene, double t, int w, int h, c
     const Eigen::Isometry3d drop = Eigen::Isometry3d(Eigen::Translation3d(0, 0, s.auger ? -scene.auger_extension(t) : 0));
     const Rgb8 c = s.auger ? Rgb8{70, 70, 80} : s.kind == SceneShape::Kind::Cylinder ? Rgb8{40, 40, 40} : palette::kRobot;
     robot_shape(gl, s, base * drop * s.pose, c);
+  }
+  // what the robot knew: its map's voxels as cubes, then the scan's returns (seen from the
+  // sensor, so drawn over what stands behind them)
+  if (overlay && overlay->map)
+    for (const SceneOverlay::Voxel& v : overlay->occupied) {
+      if ((v.centre.head<2>() - Eigen::Vector2d(pose.x, pose.y)).norm() > kViewRange) continue;
+      const double r = v.size / 2;
+      const Eigen::Vector3d& c = v.centre;
+      prism(gl, {{c.x() - r, c.y() - r, 0}, {c.x() + r, c.y() - r, 0}, {c.x() + r, c.y() + r, 0}, {c.x() - r, c.y() + r, 0}}, c.z() - r, c.z() + r,
+            palette::kMapped);
+    }
+  if (overlay && overlay->lidar) {
+    gl.glDisable(GL_DEPTH_TEST);
+    gl.glPointSize(3);
+    gl.glColor4ub(palette::kLidarGround.r, palette::kLidarGround.g, palette::kLidarGround.b, 255);
+    gl.glBegin(GL_POINTS);
+    for (const Eigen::Vector3d& p : overlay->ground_hits) vertex(gl, p);
+    gl.glEnd();
+    gl.glColor4ub(palette::kLidarHit.r, palette::kLidarHit.g, palette::kLidarHit.b, 255);
+    gl.glBegin(GL_POINTS);
+    for (const Eigen::Vector3d& p : overlay->obstacle_hits) vertex(gl, p);
+    gl.glEnd();
+    gl.glEnable(GL_DEPTH_TEST);
   }
   gl.glFinish();
   Image img = ctx.read_frame();

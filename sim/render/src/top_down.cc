@@ -125,7 +125,7 @@ std::string metres_text(double m) {
 }
 
 // caption, site labels, legend and scale bar, drawn into the read-back image
-void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, const std::string& title) {
+void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, const std::string& title, const SceneOverlay* overlay) {
   const int small = std::max(11, v.height_px / 60), big = std::max(13, v.height_px / 45), pad = big / 2;
   const TextPainter label(frame_font(), small);
   // site labels beside their discs, on a pale patch so lines under them do not hide them
@@ -151,15 +151,18 @@ void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, co
                                                           {palette::kSkipped, "skipped"},        {palette::kNotReached, "not reached"},
                                                           {palette::kRobot, "robot"},            {palette::kObstacle, "obstacle"},
                                                           {palette::kPlanned, "planned (dashed)"}, {palette::kDriven, "driven"}};
+  std::vector<std::pair<Rgb8, std::string>> all = keys;
+  if (overlay && overlay->map) all.push_back({palette::kMapped, "mapped (OctoMap)"});
+  if (overlay && overlay->lidar) all.push_back({palette::kLidarHit, "lidar: obstacle"}), all.push_back({palette::kLidarGround, "lidar: ground"});
   int lw = 0;
-  for (const auto& k : keys) lw = std::max(lw, label.width(k.second));
-  const int row = small + 6, lh = row * static_cast<int>(keys.size()) + pad, top = v.height_px - lh - pad;
+  for (const auto& k : all) lw = std::max(lw, label.width(k.second));
+  const int row = small + 6, lh = row * static_cast<int>(all.size()) + pad, top = v.height_px - lh - pad;
   fill_rect(img, pad, top, pad + lw + 3 * small + pad, top + lh, palette::kPanel, 225);
-  for (std::size_t k = 0; k < keys.size(); ++k) {
+  for (std::size_t k = 0; k < all.size(); ++k) {
     const int y = top + pad / 2 + static_cast<int>(k) * row;
     fill_rect(img, pad + 4, y + 2, pad + 4 + small, y + small - 1, palette::kDriven);
-    fill_rect(img, pad + 5, y + 3, pad + 3 + small, y + small - 2, keys[k].first);
-    label.draw(img, pad + 8 + small + 4, y + small - 2, keys[k].second, palette::kText);
+    fill_rect(img, pad + 5, y + 3, pad + 3 + small, y + small - 2, all[k].first);
+    label.draw(img, pad + 8 + small + 4, y + small - 2, all[k].second, palette::kText);
   }
   // scale bar, bottom right: one grid step
   const double step = grid_step_m(v);
@@ -172,7 +175,8 @@ void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, co
 
 }  // namespace
 
-Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDownView& v, const std::string& title) {
+Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDownView& v, const std::string& title,
+                      const SceneOverlay* overlay) {
   const GlFunctions& gl = ctx.gl();
   ctx.begin_frame(v.width_px, v.height_px);
   colour(gl, palette::kGround);
@@ -212,6 +216,30 @@ Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDow
     }
     gl.glBegin(GL_POLYGON);  // footprints are convex (rectangles, circles' polygons)
     for (const Eigen::Vector2d& p : outline) gl.glVertex2d(p.x(), p.y());
+    gl.glEnd();
+  }
+
+  // what the robot knew: its map's occupied voxels (at least two pixels), then the scan's returns
+  if (overlay && overlay->map) {
+    colour(gl, palette::kMapped);
+    gl.glBegin(GL_QUADS);
+    for (const SceneOverlay::Voxel& c : overlay->occupied) {
+      const double h = std::max(c.size, 2 * mpp) / 2;
+      gl.glVertex2d(c.centre.x() - h, c.centre.y() - h), gl.glVertex2d(c.centre.x() + h, c.centre.y() - h);
+      gl.glVertex2d(c.centre.x() + h, c.centre.y() + h), gl.glVertex2d(c.centre.x() - h, c.centre.y() + h);
+    }
+    gl.glEnd();
+  }
+  if (overlay && overlay->lidar) {
+    gl.glPointSize(2);
+    colour(gl, palette::kLidarGround);
+    gl.glBegin(GL_POINTS);
+    for (const Eigen::Vector3d& p : overlay->ground_hits) gl.glVertex2d(p.x(), p.y());
+    gl.glEnd();
+    gl.glPointSize(3);
+    colour(gl, palette::kLidarHit);
+    gl.glBegin(GL_POINTS);
+    for (const Eigen::Vector3d& p : overlay->obstacle_hits) gl.glVertex2d(p.x(), p.y());
     gl.glEnd();
   }
 
@@ -279,7 +307,7 @@ Image render_top_down(GlContext& ctx, const Scene& scene, double t, const TopDow
   gl.glEnd();
   gl.glFinish();
   Image img = ctx.read_frame();
-  annotate(img, scene, t, v, title);
+  annotate(img, scene, t, v, title, overlay);
   return img;
 }
 

@@ -11,6 +11,7 @@
 #include "sim/render/chase.h"
 #include "sim/render/png_file.h"
 #include "sim/render/top_down.h"
+#include "sim/report/overlay_file.h"
 
 namespace romie::sim {
 
@@ -24,7 +25,9 @@ std::string frame_name(std::size_t seq, const FrameTime& f, const std::string& c
 }
 
 nlohmann::json to_json(const FrameFile& f) {
-  return {{"file", f.file}, {"t", f.t}, {"kind", f.kind}, {"site", f.site >= 0 ? nlohmann::json(f.site) : nlohmann::json(nullptr)}, {"camera", f.camera}};
+  nlohmann::json j = {{"file", f.file}, {"t", f.t}, {"kind", f.kind}, {"site", f.site >= 0 ? nlohmann::json(f.site) : nlohmann::json(nullptr)}, {"camera", f.camera}};
+  if (f.overlay) j["overlay"] = true;
+  return j;
 }
 
 }  // namespace
@@ -32,6 +35,7 @@ nlohmann::json to_json(const FrameFile& f) {
 std::vector<FrameFile> render_frames(GlContext& gl, const std::string& dir, const std::vector<FrameTime>& times,
                                      const std::vector<std::string>& cameras, int width, int height) {
   const Scene scene = read_scene(dir);
+  const std::map<long, SceneOverlay> overlays = read_overlays(dir);
   std::filesystem::create_directories(dir + "/frames");
   std::vector<FrameFile> made;
   const TopDownView overview = overview_view(scene, width, height);
@@ -39,11 +43,14 @@ std::vector<FrameFile> render_frames(GlContext& gl, const std::string& dir, cons
     for (const std::string& camera : cameras) {
       const FrameTime& f = times[k];
       FrameFile out{frame_name(k, f, camera), f.t, f.kind, camera, f.site};
+      const auto at = overlays.find(overlay_key(f.t));
+      const SceneOverlay* overlay = at == overlays.end() ? nullptr : &at->second;
+      out.overlay = overlay != nullptr;
       if (camera == "chase") {
-        write_png(dir + "/" + out.file, render_chase(gl, scene, f.t, width, height));
+        write_png(dir + "/" + out.file, render_chase(gl, scene, f.t, width, height, "", overlay));
       } else {
         const TopDownView view = camera == "follow" ? follow_view(scene, f.t, width, height) : overview;
-        write_png(dir + "/" + out.file, render_top_down(gl, scene, f.t, view));
+        write_png(dir + "/" + out.file, render_top_down(gl, scene, f.t, view, "", overlay));
       }
       made.push_back(out);
     }

@@ -13,6 +13,7 @@
 #include "sim/report/frames.h"
 #include "sim/report/html_report.h"
 #include "sim/report/map_geojson.h"
+#include "sim/report/overlay_file.h"
 #include "sim/report/scene_file.h"
 
 namespace romie::sim {
@@ -81,7 +82,8 @@ void check_run_directory(const std::string& dir, const std::string& where) {
   if (access(parent.c_str(), W_OK) != 0) throw InputError(where, 0, "cannot write in " + parent.string());
 }
 
-void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where, GlContext* gl) {
+void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, const std::string& where, GlContext* gl,
+               const std::vector<OverlayCapture>& overlays) {
   check_run_directory(dir, where);
   const fs::path d = fs::path(dir).lexically_normal();
   const std::string tag = "." + d.filename().string() + "." + std::to_string(getpid());
@@ -100,6 +102,7 @@ void write_run(const std::string& dir, const Scenario& s, const RunRecord& run, 
     if (s.sites_from_grid) write(partial / "sites.csv", sites_csv(s.sites), where);
     write(partial / "scene.json", scene_json(s, run).dump() + "\n", where);
     write(partial / "metrics.json", run.metrics.to_json().dump(2) + "\n", where);
+    write_overlays(partial.string(), overlays, where);
     // the frames, drawn from the files just written (as romie render draws them later)
     if (gl) render_frames(*gl, partial.string(), frame_times(s.snapshots, partial.string()), s.snapshots.cameras, s.snapshots.width, s.snapshots.height);
     // the report and the summary, from the same files
@@ -122,12 +125,15 @@ RunRecord run_to_directory(const Scenario& scenario, std::uint64_t seed, const s
                            const std::string& where, const std::atomic<bool>* interrupt, const std::string& gl_backend) {
   check_run_directory(dir, where);
   const std::unique_ptr<GlContext> gl = gl_backend.empty() ? nullptr : make_gl_context(gl_backend);
-  RunRecord run = run_mission(scenario, seed, observers, interrupt);
+  OverlayRecorder recorder(scenario.snapshots);
+  std::vector<RunObserver*> all = observers;
+  if (!scenario.snapshots.overlays.empty()) all.push_back(&recorder);
+  RunRecord run = run_mission(scenario, seed, all, interrupt);
   if (gl) {
     run.metrics.renderer = gl->backend();
     run.metrics.gl_renderer = gl->renderer();
   }
-  write_run(dir, scenario, run, where, gl.get());
+  write_run(dir, scenario, run, where, gl.get(), recorder.captures());
   return run;
 }
 

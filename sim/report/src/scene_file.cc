@@ -102,7 +102,7 @@ nlohmann::json scene_json(const Scenario& s, const RunRecord& run) {
           {"robot_footprint_m", {{"front", to_mm(f.front)}, {"rear", to_mm(f.rear)}, {"half_width", to_mm(f.half_width())}}},
           {"snapshots",
            {{"cameras", n.cameras}, {"width", n.width}, {"height", n.height}, {"start", n.start}, {"drills", n.drills}, {"skips", n.skips},
-            {"collisions", n.collisions}, {"end", n.end}, {"every_s", n.every_s}}}};
+            {"collisions", n.collisions}, {"end", n.end}, {"every_s", n.every_s}, {"overlays", n.overlays}}}};
 }
 
 SnapshotSettings read_snapshot_settings(const std::string& dir) {
@@ -115,6 +115,7 @@ SnapshotSettings read_snapshot_settings(const std::string& dir) {
     s.width = n.at("width").get<int>(), s.height = n.at("height").get<int>();
     s.start = n.at("start").get<bool>(), s.drills = n.at("drills").get<int>(), s.skips = n.at("skips").get<bool>();
     s.collisions = n.at("collisions").get<bool>(), s.end = n.at("end").get<bool>(), s.every_s = n.at("every_s").get<double>();
+    s.overlays = n.value("overlays", std::vector<std::string>{});
     return s;
   });
 }
@@ -238,12 +239,12 @@ std::vector<FrameTime> frame_times(const SnapshotSettings& n, const std::string&
     const std::string type = e["type"].get<std::string>();
     const double t = e["t"].get<double>();
     const int site = e.contains("site") && e["site"].is_number_integer() ? e["site"].get<int>() : -1;
-    if (type == "drill_end" && n.drills > 0 && ++drills % n.drills == 0) out.push_back({t, "drill", site});
-    if (type == "skip" && n.skips) out.push_back({t, "skip", site});
-    if (type == "collision" && n.collisions) out.push_back({t, "collision", -1});
+    drills += type == "drill_end";
+    const std::string kind = frame_kind(n, type, drills);
+    if (!kind.empty()) out.push_back({t, kind, kind == "collision" ? -1 : site});
   }
   if (n.every_s > 0)
-    for (double t = n.every_s; t < end; t += n.every_s) out.push_back({t, "every", -1});
+    for (long k = 1; every_frame_time(n, k) < end; ++k) out.push_back({every_frame_time(n, k), "every", -1});
   if (n.end) out.push_back({end, "end", -1});
   std::stable_sort(out.begin(), out.end(), [](const FrameTime& a, const FrameTime& b) { return a.t < b.t; });
   return out;

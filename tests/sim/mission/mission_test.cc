@@ -157,6 +157,8 @@ TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
       {"sensing: {lidar_layers: 3, lidar_vertical_fov_deg: 0}\n", "vertical field of view", 5},
       {"navigation: {local_planner: dwa}\n", "navigation.local_planner: unknown local planner 'dwa' (known: astar)", 5},
       {"navigation:\n  controller: mpc\n", "navigation.controller: unknown controller 'mpc' (known: regulated_pure_pursuit)", 6},
+      {"snapshots:\n  overlays: [map, costmap]\n", "snapshots.overlays: unknown overlay 'costmap' (known: map, lidar)", 6},
+      {"snapshots: {cameras: [top]}\n", "snapshots.cameras: unknown camera 'top' (known: overview, follow, chase)", 5},
   };
   for (const Case& c : cases) {
     const std::string path = dir.write("s.yaml", head + c.tail);

@@ -1,5 +1,7 @@
 // An observer attached to a run sees every drill stop and skip, in order, with the state as it
 // is then; and a run with observers is the same run as one without.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sim/mission/mission.h"
@@ -32,7 +34,8 @@ class SiteLog final : public RunObserver {
   double period_s() const override { return 30; }
   void on_time(const RunState& state) override {
     EXPECT_GE(state.now_s(), next_s);
-    next_s = state.now_s() + 30;
+    EXPECT_LT(state.now_s() - next_s, 72) << "a call is late by more than a drill stop's hold";
+    next_s = (std::floor(state.now_s() / 30) + 1) * 30;  // on a grid of 30 s from the start
     ++ticks;
   }
   std::vector<std::string> log;

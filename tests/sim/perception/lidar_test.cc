@@ -69,6 +69,23 @@ TEST_F(LidarWorld, ABeamHitsAKnownBoxAtTheRightRange) {
   EXPECT_EQ(scan.obstacle_hits, 47);
 }
 
+TEST_F(LidarWorld, BeamsAlongAFaceFromCloseByHitOnlyTheBoxItself) {
+  // beside the box's far face (x = 5.5), 0.4 m out: beams that run nearly along the face's plane
+  // once came back as hits on that plane metres past the box's end (Bullet's default subsimplex
+  // ray cast); every return must lie on the box
+  Lidar lidar(params(3600, 1, 0, 0.0));
+  LidarScan scan;
+  lidar.scan(physics.bullet(), sensor_at(5.9, 0.2, 0.75), kObstacleGroup, rng, &scan);
+  int hits = 0;
+  for (const LidarReturn& r : scan.returns) {
+    if (!r.obstacle) continue;
+    ++hits;
+    EXPECT_TRUE(r.point.x() > 4.5 - 1e-3 && r.point.x() < 5.5 + 1e-3 && std::abs(r.point.y()) < 2 + 1e-3)
+        << "a return off the box at (" << r.point.x() << ", " << r.point.y() << ")";
+  }
+  EXPECT_GT(hits, 1000);  // the face fills most of the half-circle towards it
+}
+
 TEST_F(LidarWorld, TiltedRingsMeetTheGroundAndSeeLowObstacles) {
   Lidar lidar(params(360, 4, 15, 0.0));
   LidarScan scan;

@@ -12,6 +12,8 @@
 
 #include "sim/render/chase.h"
 #include "sim/render/png_file.h"
+#include "sim/report/map_geojson.h"
+#include "sim/report/overlay_file.h"
 #include "sim/report/run_directory.h"
 #include "sim/report/scene_file.h"
 #include "temp_files.h"
@@ -180,6 +182,77 @@ TEST(Frames, TheAugerGoesDownAndUpAtItsFeedSpeedDuringEachDrillStop) {
   up.drill_stops.clear();
   EXPECT_EQ(png_bytes(render_chase(*ctx, s, start, 640, 360)), png_bytes(render_chase(*ctx, up, start, 640, 360)));
   EXPECT_NE(png_bytes(render_chase(*ctx, s, (start + end) / 2, 640, 360)), png_bytes(render_chase(*ctx, up, (start + end) / 2, 640, 360)));
+}
+
+// a point clear of what is drawn over the overlays at t: the driven track (2 px), the sites'
+// discs and the robot
+bool clear_of_track_and_sites(const Scene& s, double t, const Eigen::Vector2d& p) {
+  for (const SceneSample& q : s.trajectory)
+    if (q.t <= t && (Eigen::Vector2d(q.x, q.y) - p).norm() < 0.3) return false;
+  for (const SceneSite& site : s.sites)
+    if ((site.xy - p).norm() < 2) return false;
+  const SceneSample r = s.pose_at(t);
+  return (Eigen::Vector2d(r.x, r.y) - p).norm() > 1.5;
+}
+
+TEST(Frames, OverlaysShowTheMapAndTheScanTheRunRecordedAtEachFrame) {
+  const BlockedRun& b = blocked();
+  const std::map<long, SceneOverlay> overlays = read_overlays(b.run_dir);
+  // one record per frame time (the last drill stop and the end share one), each frame drawn with it
+  const nlohmann::json index = nlohmann::json::parse(testing::read_file(b.run_dir + "/frames/frames.json"));
+  for (const auto& f : index) {
+    EXPECT_EQ(overlays.count(overlay_key(f["t"].get<double>())), 1u) << f;
+    EXPECT_EQ(f.value("overlay", false), true) << f;
+  }
+  EXPECT_EQ(overlays.size(), 7u);
+  // at the skip, the map holds the container's faces: every occupied voxel on or by an obstacle
+  double skip_t = 0;
+  for (const auto& f : index)
+    if (f["kind"] == "skip") skip_t = f["t"].get<double>();
+  const SceneOverlay& at_skip = overlays.at(overlay_key(skip_t));
+  ASSERT_TRUE(at_skip.map && at_skip.lidar);
+  ASSERT_GT(at_skip.occupied.size(), 20u);
+  for (const SceneOverlay::Voxel& v : at_skip.occupied) {
+    bool inside_grown = false;  // within 0.3 m of a footprint's bounding box
+    for (const Obstacle& o : b.run.obstacles) {
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+      for (const Eigen::Vector2d& p : footprint_outline(o)) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      inside_grown = inside_grown || ((v.centre.head<2>().array() > lo.array() - 0.3).all() && (v.centre.head<2>().array() < hi.array() + 0.3).all());
+    }
+    EXPECT_TRUE(inside_grown) << "a mapped voxel away from every obstacle at " << v.centre.transpose();
+  }
+  ASSERT_FALSE(at_skip.obstacle_hits.empty());
+  // drawn: a voxel and a lidar hit away from the track and the sites show their colours, which
+  // the same frame without the overlay does not have there
+  auto ctx = make_gl_context("osmesa");
+  const TopDownView view = follow_view(b.scene, skip_t, 1280, 720);
+  SceneOverlay map_only = at_skip;
+  map_only.lidar = false;
+  const Image with_map = render_top_down(*ctx, b.scene, skip_t, view, "", &map_only);
+  const Image with_both = render_top_down(*ctx, b.scene, skip_t, view, "", &at_skip);
+  const Image without = render_top_down(*ctx, b.scene, skip_t, view);
+  // where the bare frame shows the ground or an obstacle and no panel lies over it (the legend
+  // grows by the overlays' keys)
+  const auto bare = [&](const Eigen::Vector2d& px) {
+    return (is(without, px, palette::kGround, 2) || is(without, px, palette::kGrid, 2) || is(without, px, palette::kObstacle, 30)) &&
+           !is(with_both, px, palette::kPanel, 40);
+  };
+  int voxels_seen = 0, hits_seen = 0;
+  for (const SceneOverlay::Voxel& v : at_skip.occupied) {
+    const Eigen::Vector2d px = view.pixel(v.centre.head<2>());
+    if (!clear_of_track_and_sites(b.scene, skip_t, v.centre.head<2>()) || !bare(px)) continue;
+    EXPECT_TRUE(is(with_map, px, palette::kMapped, 40)) << rgb(with_map, px);
+    EXPECT_FALSE(is(without, px, palette::kMapped, 40)) << rgb(without, px);
+    ++voxels_seen;
+  }
+  for (const Eigen::Vector3d& h : at_skip.obstacle_hits) {
+    const Eigen::Vector2d px = view.pixel(h.head<2>());
+    if (!clear_of_track_and_sites(b.scene, skip_t, h.head<2>()) || is(with_both, px, palette::kPanel, 40)) continue;
+    EXPECT_TRUE(is(with_both, px, palette::kLidarHit, 40)) << rgb(with_both, px);
+    ++hits_seen;
+  }
+  EXPECT_GT(voxels_seen, 5);
+  EXPECT_GT(hits_seen, 5);
 }
 
 TEST(Frames, DashesCarryTheirPhaseAcrossVerticesAndAlwaysEnd) {
