@@ -90,6 +90,7 @@ add_library(romie_sim_report
   report/src/records_diff.cc
   report/src/run_directory.cc
   report/src/scene_file.cc
+  report/src/suite_report.cc
   report/src/svg_plot.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)

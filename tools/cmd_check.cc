@@ -19,6 +19,7 @@
 #include "common/input_error.h"
 #include "common/version.h"
 #include "sim/report/junit.h"
+#include "sim/report/suite_report.h"
 #include "sim/report/records_diff.h"
 #include "tools/check_file.h"
 #include "tools/child_process.h"
@@ -186,6 +187,8 @@ int run_check(const CheckArgs& a) {
 
   CheckFile file{version(), a.shard, whole, results};
   write_check_file(a.out, file);
+  write_file_atomically(a.out + "/report.html", sim::suite_report_html(results, version(), a.out), "--out");
+  write_file_atomically(a.out + "/summary.md", sim::suite_summary_markdown(results, version()), "--out");
   if (!a.junit.empty()) write_file_atomically(a.junit, sim::junit_xml(results, version()), "--junit");
   std::cout << sim::totals_line(results) << std::endl;
   return sim::exit_code(results);

@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "sim/report/junit.h"
+#include "sim/report/suite_report.h"
 #include "tools/check_file.h"
 #include "tools/cli_options.h"
 
@@ -61,6 +62,8 @@ int run_merge(const MergeArgs& a) {
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     write_check_file(a.out, merged);
+    write_file_atomically(a.out + "/report.html", sim::suite_report_html(merged.results, merged.romie, a.out), "--out");
+    write_file_atomically(a.out + "/summary.md", sim::suite_summary_markdown(merged.results, merged.romie), "--out");
   }
   if (!a.junit.empty()) write_file_atomically(a.junit, sim::junit_xml(merged.results, merged.romie), "--junit");
   std::cout << sim::totals_line(merged.results) << std::endl;
@@ -74,7 +77,7 @@ Command add_merge_command(CLI::App& app) {
   CLI::App* m = app.add_subcommand("merge", "combine romie check shards' results into one summary, JUnit file and check.json");
   m->add_option("RESULTDIR", a->dirs, "romie check --out folders (or their check.json)")->required();
   m->add_option("--junit", a->junit, "write the merged JUnit XML here");
-  m->add_option("--out", a->out, "write the merged check.json into this folder");
+  m->add_option("--out", a->out, "write the merged check.json, report.html and summary.md into this folder");
   return {m, [a] { return run_merge(*a); }};
 }
 

@@ -13,5 +13,7 @@ namespace romie::sim {
 std::string run_report_html(const std::string& run_dir);
 std::string comparison_report_html(const std::vector<std::string>& run_dirs);
 std::string summary_markdown(const std::string& run_dir);
+// the reports' one style sheet (a <style> element)
+const char* report_style();
 
 }  // namespace romie::sim

@@ -82,6 +82,17 @@ TEST(CliCheck, RunsEachScenarioPrintsALineEachAndWritesJunit) {
   const std::vector<std::string> cases = testcases(dir.path("j.xml"));
   EXPECT_NE(std::find(cases.begin(), cases.end(), "blocked-site/site.3:"), cases.end());
   EXPECT_NE(std::find(cases.begin(), cases.end(), "wall-detour/drill_stops:"), cases.end());
+  // the suite's report: a row per scenario, linked to its run's report, the error in words
+  const std::string html = read_file(dir.path("out/report.html"));
+  for (const char* name : {">wall-detour</a>", ">blocked-site</a>", "<td>bad<br>", "bad_input: ", "nowhere.yaml: cannot open file",
+                           "2 passed, 0 failed, 1 error (exit code 2)", "href=\"blocked-site/report.html\""})
+    EXPECT_NE(html.find(name), std::string::npos) << name;
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_NE(html.find("ran without frames"), std::string::npos);  // romie check without --render
+  const std::string md = read_file(dir.path("out/summary.md"));
+  EXPECT_NE(md.find("| blocked-site | PASS | 5/6 | 1 | 0 | 483.1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| bad | **ERROR** | - | - | - | - | bad_input: "), std::string::npos) << md;
 }
 
 TEST(CliCheck, AnUnmetExpectationFailsTheGateWithItsBoundAndValue) {
@@ -95,6 +106,8 @@ TEST(CliCheck, AnUnmetExpectationFailsTheGateWithItsBoundAndValue) {
   EXPECT_NE(r.out.find("FAIL  wall-detour"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FAIL drill_stops: expected == 3, got 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 passed, 1 failed\n"), std::string::npos) << r.out;
+  EXPECT_NE(read_file(dir.path("out/summary.md")).find("| wall-detour | **FAIL** | 2/2 | 0 | 0 | 137.2 | drill_stops: expected == 3, got 2 |"), std::string::npos)
+      << read_file(dir.path("out/summary.md"));
   const std::vector<std::string> cases = testcases(dir.path("j.xml"));
   EXPECT_NE(std::find(cases.begin(), cases.end(), "wall-detour/drill_stops: failure expected == 3, got 2"), cases.end());
 }
@@ -132,6 +145,11 @@ TEST(CliCheck, ShardsSplitTheListAndMergeIntoTheUnshardedResult) {
   EXPECT_GT(a.size(), 20u);
   EXPECT_EQ(a, b);
   EXPECT_TRUE(fs::exists(dir.path("merged/check.json")));
+  // the merged suite report holds what the unsharded one does, each run linked where its shard put it
+  EXPECT_EQ(read_file(dir.path("merged/summary.md")), read_file(dir.path("whole/summary.md")));
+  const std::string html = read_file(dir.path("merged/report.html"));
+  EXPECT_NE(html.find("href=\"../shard"), std::string::npos);
+  EXPECT_NE(html.find("wall-detour-strict</a>"), std::string::npos);
 
   // a shard twice is refused; a shard alone names what no shard ran
   const Result twice = romie("merge " + dir.path("shard1") + " " + dir.path("shard1"), dir, "t");

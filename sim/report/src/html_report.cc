@@ -220,6 +220,8 @@ std::string event_text(const json& e, const Scene& scene) {
 
 }  // namespace
 
+const char* report_style() { return kStyle; }
+
 std::string run_report_html(const std::string& dir) {
   const RunFiles r = load(dir);
   const json& m = r.metrics;
