@@ -24,6 +24,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out, gl;
   std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
   bool no_render = false, quiet = false, dry_run = false;
 };
 
@@ -64,7 +65,9 @@ std::string gl_backend(const RunArgs& a) {
 int run_scenario(const RunArgs& a) {
   // from the start: a stop while the scenario loads still ends in a record
   const std::atomic<bool>& interrupted = catch_stop_signals();
-  const sim::Scenario scenario = sim::load_scenario(a.scenario);
+  std::vector<sim::ScenarioOverride> overrides;
+  for (const std::string& kv : a.sets) overrides.push_back(sim::parse_override(kv));
+  const sim::Scenario scenario = sim::load_scenario(a.scenario, overrides);
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   const std::string out = a.out.empty() ? "out/" + scenario.name : a.out;
   sim::check_run_directory(out);
@@ -96,6 +99,7 @@ Command add_run_command(CLI::App& app) {
   r->add_option("SCENARIO", a->scenario, "scenario file (scenarios/*.yaml)")->required();
   r->add_option("--out", a->out, "run directory (default: out/<scenario name>); an earlier run there is replaced");
   r->add_option("--seed", a->seed, "random seed (default: the scenario's)")->check(kSeed);
+  r->add_option("--set", a->sets, "set a scenario key over the file: KEY=VALUE, KEY dotted (mission.max_speed_mps=0.8); repeatable");
   r->add_flag("--no-render", a->no_render, "write no rendered frames");
   r->add_option("--gl", a->gl, "GL backend for the frames: osmesa (the default) or egl (Mesa's surfaceless EGL)")->check(CLI::IsMember({"osmesa", "egl"}));
   r->add_flag("--quiet", a->quiet, "no progress and no warnings on stderr");

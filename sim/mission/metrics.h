@@ -27,7 +27,8 @@ struct Metrics {
   // what ran: enough to run it again (`command`) and to tell two records' inputs apart
   std::string scenario;
   std::vector<InputFile> inputs;
-  std::string command;               // romie run SCENARIO --seed N
+  std::string command;               // romie run SCENARIO --seed N [--set KEY=VALUE...]
+  std::vector<std::string> overrides;  // the scenario's keys set from outside it, KEY=VALUE in order
   std::string version, build_type;   // of romie
   std::string renderer = "none";     // the GL backend that drew the frames: osmesa, egl, or none
   std::string gl_renderer;           // its GL_RENDERER ("llvmpipe (LLVM 15.0.6, 256 bits)"); empty with none

@@ -30,8 +30,17 @@ struct InputFile {
   std::string sha256;    // of its contents
 };
 
+// a scenario key set from outside its file (romie run --set, a sweep's axis): `key` a dotted path
+// into the scenario's YAML (mission.max_speed_mps), `value` YAML text (0.8, QL, [1, 2])
+struct ScenarioOverride {
+  std::string key, value;
+  std::string where = "--set";  // what set it, for messages (the option, or sweep.yaml:LINE)
+  std::string text() const { return key + "=" + value; }
+};
+
 struct Scenario {
   std::string path, name;
+  std::vector<ScenarioOverride> overrides;  // applied over the file, in order
   std::vector<InputFile> inputs;            // every file the scenario read, the scenario first
   WorldDescription world;
   robot::RobotDescription robot;
@@ -40,6 +49,7 @@ struct Scenario {
   bool sites_from_grid = false;             // generated from a polygon (the run directory keeps them: sites.csv)
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> world_seed;  // set: every generated field reseeded from it
+  double obstacle_density = 1;              // the world's generated fields' counts scaled by it
   MissionSettings mission;
   PhysicsSettings physics;
   MappingSettings mapping;
@@ -48,8 +58,12 @@ struct Scenario {
   SnapshotSettings snapshots;               // snapshots: when frames are taken, by which cameras
 };
 
-// parse a scenario file and everything it names; throws InputError naming file, line and key
-// (including sites that are outside the world's ground or given in lat/lon for a planar world)
-Scenario load_scenario(const std::string& path);
+// parse a scenario file and everything it names, with `overrides` set over its keys first; throws
+// InputError naming file, line and key (including sites that are outside the world's ground or
+// given in lat/lon for a planar world), or the override that is wrong
+Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
+
+// "KEY=VALUE" as --set takes it; throws InputError naming `where`
+ScenarioOverride parse_override(const std::string& text, const std::string& where = "--set");
 
 }  // namespace romie::sim

@@ -71,11 +71,20 @@ void account_for_the_rest(RunState& s, Scheduler& scheduler, int cut_leg_site) {
   }
 }
 
-// how to run this again: the scenario as given and the seed
+// a word as a POSIX shell reads it back
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_of(" '\"\\$`*?[]{}()<>|&;#~!\t\n") == std::string::npos) return w;
+  std::string out = "'";
+  for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// how to run this again: the scenario as given, the seed and the keys set over it
 std::string command_of(const Scenario& s, std::uint64_t seed) {
   const std::string& path = s.inputs.empty() ? s.path : s.inputs.front().path;
-  const bool plain = path.find_first_of(" '\"\\$`") == std::string::npos;
-  return "romie run " + (plain ? path : "'" + path + "'") + " --seed " + std::to_string(seed);
+  std::string c = "romie run " + shell_word(path) + " --seed " + std::to_string(seed);
+  for (const ScenarioOverride& o : s.overrides) c += " --set " + shell_word(o.text());
+  return c;
 }
 
 Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, double wall_s) {
@@ -88,6 +97,7 @@ Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, doub
   m.version = version();
   m.build_type = build_type();
   m.world_seed = s.scenario.world_seed;
+  for (const ScenarioOverride& o : s.scenario.overrides) m.overrides.push_back(o.text());
   m.site_ids = s.scenario.sites.id;
   m.site_names = s.scenario.sites.name;
   m.seed = s.seed;

@@ -42,6 +42,7 @@ nlohmann::json Metrics::to_json() const {
       {"renderer", {{"backend", renderer}, {"gl_renderer", gl_renderer.empty() ? nlohmann::json(nullptr) : nlohmann::json(gl_renderer)}}},
       {"seed", seed},
       {"world_seed", world_seed ? nlohmann::json(*world_seed) : nlohmann::json(nullptr)},
+      {"overrides", overrides},
       {"completed", completed},
       {"end_reason", end.text()},
       {"time_to_complete_s", completed ? nlohmann::json(to_ms(time_to_complete_s)) : nlohmann::json(nullptr)},

@@ -65,11 +65,69 @@ void read_snapshots(const yaml::Document& doc, const YAML::Node& node, SnapshotS
   }
 }
 
+Scenario load_scenario_document(const yaml::Document& doc);
+
+// the override's value put at its dotted key, maps made on the way
+void apply(yaml::Document& doc, const ScenarioOverride& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(o.where, 0, o.key + ": the value '" + excerpt(o.value) + "' is not YAML: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  for (std::size_t at = 0, dot; at <= o.key.size(); at = dot + 1) {
+    dot = o.key.find('.', at);
+    if (dot == std::string::npos) dot = o.key.size();
+    parts.push_back(o.key.substr(at, dot - at));
+    if (parts.back().empty()) throw InputError(o.where, 0, "'" + excerpt(o.key) + "' is not a dotted key (such as mission.max_speed_mps)");
+  }
+  YAML::Node at = doc.root;
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node next = at[parts[k]];
+    if (!next.IsDefined() || next.IsNull()) at[parts[k]] = YAML::Node(YAML::NodeType::Map);
+    else if (!next.IsMap()) throw InputError(o.where, 0, o.key + ": " + parts[k] + " is not a map in " + doc.path);
+    at.reset(at[parts[k]]);  // reset, not =: assigning a yaml-cpp node would overwrite what it refers to
+  }
+  at[parts.back()] = value;
+}
+
 }  // namespace
 
-Scenario load_scenario(const std::string& path) {
-  const yaml::Document doc = yaml::load(path);
-  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "planner", "mission", "sensing", "navigation", "expect", "snapshots"}, "");
+ScenarioOverride parse_override(const std::string& text, const std::string& where) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(where, 0, "'" + excerpt(text) + "': expected KEY=VALUE (such as mission.max_speed_mps=0.8)");
+  return {text.substr(0, eq), text.substr(eq + 1), where};
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  yaml::Document doc = yaml::load(path);
+  if (!doc.root.IsMap()) yaml::fail(doc, doc.root, "", "expected a map of scenario keys");
+  for (const ScenarioOverride& o : overrides) apply(doc, o);
+  try {
+    Scenario s = load_scenario_document(doc);
+    s.overrides = overrides;
+    return s;
+  } catch (const InputError& e) {
+    // a key set from outside has no line in the file: the error is the override's
+    if (overrides.empty() || e.where() != path) throw;
+    for (const ScenarioOverride& o : overrides) {
+      const std::string& m = e.message();
+      if (m.rfind(o.key + ":", 0) == 0 || m.rfind(o.key + ".", 0) == 0) throw InputError(o.where, 0, o.text() + ": " + m);
+    }
+    if (e.line() > 0) throw;
+    std::string set;
+    for (const ScenarioOverride& o : overrides) set += (set.empty() ? "" : ", ") + o.where + " " + o.text();
+    throw InputError(e.where(), 0, e.message() + " (with " + set + ")");
+  }
+}
+
+namespace {
+
+// the scenario a parsed (and perhaps overridden) file describes
+Scenario load_scenario_document(const yaml::Document& doc) {
+  const std::string& path = doc.path;
+  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "obstacle_density", "planner", "mission", "sensing", "navigation", "expect", "snapshots"}, "");
   Scenario s;
   s.path = path;
   s.inputs.push_back({"scenario", path, path, sha256_of_file(path)});
@@ -110,6 +168,10 @@ Scenario load_scenario(const std::string& path) {
     s.world_seed = world_seed;
     for (std::size_t i = 0; i < s.world.fields.size(); ++i) s.world.fields[i].seed = world_seed * 1000003ULL + i;
   }
+  // more or fewer of the world's generated obstacles, over the same areas
+  s.obstacle_density = yaml::number(doc, doc.root, "obstacle_density", 1, 0, 100);
+  if (s.obstacle_density != 1)
+    for (ObstacleField& f : s.world.fields) f.count = std::lround(static_cast<double>(f.count) * s.obstacle_density);
 
   MissionSettings& m = s.mission;
   const YAML::Node planner_node = yaml::child(doc, doc.root, "planner", false);
@@ -193,5 +255,7 @@ Scenario load_scenario(const std::string& path) {
   if (snaps.IsDefined()) read_snapshots(doc, snaps, &s.snapshots);
   return s;
 }
+
+}  // namespace
 
 }  // namespace romie::sim

@@ -138,6 +138,40 @@ TEST(Mission, AQLearnerPlansInTheScenariosSetting) {
     }
 }
 
+TEST(ScenarioFile, KeysSetFromOutsideOverTheFileAndTheirMistakesNameTheSetting) {
+  const std::string boulders = kScenarios + "/boulder-field.yaml";
+  const Scenario base = load_scenario(boulders);
+  const Scenario s = load_scenario(boulders, {parse_override("mission.max_speed_mps=0.6"), parse_override("seed=7"),
+                                              parse_override("snapshots.cameras=[overview, chase]"), parse_override("obstacle_density=0.5"),
+                                              parse_override("navigation.grid_size_m=30")});
+  EXPECT_EQ(s.mission.max_speed_mps, 0.6);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.snapshots.cameras, (std::vector<std::string>{"overview", "chase"}));
+  EXPECT_EQ(s.navigation.grid.size_m, 30);  // a map the file does not have is made
+  ASSERT_EQ(base.world.fields.size(), 1u);
+  EXPECT_EQ(base.world.fields[0].count, 300);
+  EXPECT_EQ(s.world.fields[0].count, 150);  // half the boulders on the same area
+  EXPECT_EQ(s.overrides.size(), 5u);
+  EXPECT_EQ(base.mission.drill_time_s, s.mission.drill_time_s);  // the rest as the file has it
+  struct Case {
+    std::string set, expect;
+  };
+  for (const Case& c : std::vector<Case>{{"mission.max_speed_mps=9", "--set: mission.max_speed_mps=9: mission.max_speed_mps: must be in [0, 1.2], got 9"},
+                                         {"mission.max_sped=1", "--set: mission.max_sped=1: mission.max_sped: unknown key"},
+                                         {"planner.solver=NOPE", "--set: planner.solver=NOPE: planner.solver: unknown solver 'NOPE'"},
+                                         {"seed.x=1", "--set: seed.x: seed is not a map"},
+                                         {"seed=[1", "--set: seed: the value '[1' is not YAML"},
+                                         {"mission..x=1", "is not a dotted key"},
+                                         {"=1", "expected KEY=VALUE"}}) {
+    try {
+      load_scenario(boulders, {parse_override(c.set)});
+      ADD_FAILURE() << c.set;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ScenarioFile, BadScenariosNameTheLineAndKey) {
   testing::TempDir dir;
   const std::string head = std::string("name: t\nworld: ") + ROMIE_SOURCE_DIR + "/worlds/test-wall.yaml\nrobot: " + ROMIE_SOURCE_DIR +
