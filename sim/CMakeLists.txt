@@ -45,6 +45,7 @@ add_library(romie_sim_mission
   mission/src/site_grid_file.cc
   mission/src/site_outcome.cc
   mission/src/snapshot_settings.cc
+  mission/src/sweep_file.cc
 )
 add_library(romie::sim_mission ALIAS romie_sim_mission)
 target_link_libraries(romie_sim_mission

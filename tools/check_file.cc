@@ -12,9 +12,14 @@ namespace romie::tools {
 
 void write_check_file(const std::string& dir, const CheckFile& f) {
   nlohmann::json list = nlohmann::json::array(), results = nlohmann::json::array();
-  for (const ListedScenario& s : f.list) list.push_back({{"index", s.index}, {"name", s.name}, {"path", s.path}});
+  for (const ListedScenario& s : f.list) {
+    nlohmann::json e = {{"index", s.index}, {"name", s.name}, {"path", s.path}};
+    if (!s.sets.empty()) e["set"] = s.sets;
+    list.push_back(e);
+  }
   for (const sim::ScenarioResult& r : f.results) results.push_back(sim::to_json(r));
-  const nlohmann::json j = {{"romie", f.romie}, {"shard", f.shard}, {"list", list}, {"results", results}};
+  nlohmann::json j = {{"romie", f.romie}, {"shard", f.shard}, {"list", list}, {"results", results}};
+  if (!f.sweep.empty()) j["sweep"] = {{"file", f.sweep}, {"axes", f.axes}};
   write_file_atomically(dir + "/check.json", j.dump(2) + "\n", "--out");
 }
 
@@ -31,7 +36,14 @@ CheckFile read_check_file(const std::string& path) {
       l.index = s.at("index").get<std::size_t>();
       l.name = s.at("name").get<std::string>();
       l.path = s.at("path").get<std::string>();
+      if (s.contains("set")) l.sets = s["set"].get<std::vector<std::string>>();
       f.list.push_back(l);
+    }
+    if (j.contains("sweep")) {
+      f.sweep = j["sweep"].at("file").get<std::string>();
+      f.axes = j["sweep"].at("axes").get<std::vector<std::string>>();
+      for (const ListedScenario& l : f.list)
+        if (l.sets.size() != f.axes.size()) throw InputError(file, 0, "variant '" + l.name + "' does not set every axis");
     }
     for (const nlohmann::json& r : j.at("results")) f.results.push_back(sim::result_from_json(r, file));
   } catch (const nlohmann::json::exception& e) {

@@ -16,6 +16,8 @@ struct CheckFile {
   std::string shard = "1/1";
   std::vector<ListedScenario> list;   // the whole list (index, name, path)
   std::vector<sim::ScenarioResult> results;  // in list order
+  std::string sweep;                  // the sweep file the list came from ("" for a scenario list)
+  std::vector<std::string> axes;      // its axes' keys, in order (each listed variant sets them)
 };
 
 // written atomically to DIR/check.json

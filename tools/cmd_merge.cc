@@ -24,7 +24,7 @@ struct MergeArgs {
 bool same_list(const std::vector<ListedScenario>& a, const std::vector<ListedScenario>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].name != b[i].name || a[i].path != b[i].path) return false;
+    if (a[i].name != b[i].name || a[i].path != b[i].path || a[i].sets != b[i].sets) return false;
   return true;
 }
 

@@ -14,6 +14,7 @@ struct ListedScenario {
   std::size_t index = 0;   // its place in the whole list
   std::string path, name;  // the file, and the scenario's name (the file's stem if it would not load)
   std::string load_error;  // why it would not load ("" when it did)
+  std::vector<std::string> sets;  // KEY=VALUE set over the file (a sweep's variant), as romie run --set
 };
 
 // throws InputError naming the argument when a path does not exist, a folder holds no scenario,
