@@ -93,6 +93,7 @@ add_library(romie_sim_report
   report/src/scene_file.cc
   report/src/suite_report.cc
   report/src/svg_plot.cc
+  report/src/sweep_table.cc
 )
 add_library(romie::sim_report ALIAS romie_sim_report)
 target_link_libraries(romie_sim_report PUBLIC romie::sim_mission romie::sim_render PRIVATE pugixml::pugixml octomap::octomap)

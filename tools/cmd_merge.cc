@@ -10,6 +10,7 @@
 #include "sim/report/junit.h"
 #include "sim/report/suite_report.h"
 #include "tools/check_file.h"
+#include "tools/sweep_output.h"
 #include "tools/cli_options.h"
 
 namespace romie::tools {
@@ -18,7 +19,7 @@ namespace {
 
 struct MergeArgs {
   std::vector<std::string> dirs;
-  std::string junit, out;
+  std::string junit, out, gl = "osmesa";
 };
 
 bool same_list(const std::vector<ListedScenario>& a, const std::vector<ListedScenario>& b) {
@@ -36,10 +37,15 @@ int run_merge(const MergeArgs& a) {
     if (merged.romie.empty()) {
       merged.romie = f.romie;
       merged.list = f.list;
+      merged.sweep = f.sweep;
+      merged.axes = f.axes;
       merged.results.resize(f.list.size());
       from.resize(f.list.size());
     }
     if (f.romie != merged.romie) throw InputError(dir, 0, "ran romie " + f.romie + ", " + a.dirs[0] + " ran " + merged.romie + "; merge results of one build");
+    if (f.sweep != merged.sweep || f.axes != merged.axes)
+      throw InputError(dir, 0, "ran " + (f.sweep.empty() ? std::string("a scenario list") : "the sweep " + f.sweep) + ", " + a.dirs[0] + " ran " +
+                                   (merged.sweep.empty() ? std::string("a scenario list") : "the sweep " + merged.sweep));
     if (!same_list(f.list, merged.list)) throw InputError(dir, 0, "ran another scenario list than " + a.dirs[0] + " (shards must be given the same arguments)");
     for (const sim::ScenarioResult& r : f.results) {
       if (!from[r.index].empty()) throw InputError(dir, 0, "holds '" + r.name + "', which " + from[r.index] + " holds too (overlapping shards)");
@@ -62,8 +68,12 @@ int run_merge(const MergeArgs& a) {
     std::error_code ec;
     std::filesystem::create_directories(a.out, ec);
     write_check_file(a.out, merged);
-    write_file_atomically(a.out + "/report.html", sim::suite_report_html(merged.results, merged.romie, a.out), "--out");
-    write_file_atomically(a.out + "/summary.md", sim::suite_summary_markdown(merged.results, merged.romie), "--out");
+    if (!merged.sweep.empty()) {
+      write_sweep_outputs(a.out, merged, a.gl);  // the sweep's table, statistics and report
+    } else {
+      write_file_atomically(a.out + "/report.html", sim::suite_report_html(merged.results, merged.romie, a.out), "--out");
+      write_file_atomically(a.out + "/summary.md", sim::suite_summary_markdown(merged.results, merged.romie), "--out");
+    }
   }
   if (!a.junit.empty()) write_file_atomically(a.junit, sim::junit_xml(merged.results, merged.romie), "--junit");
   std::cout << sim::totals_line(merged.results) << std::endl;
@@ -77,7 +87,8 @@ Command add_merge_command(CLI::App& app) {
   CLI::App* m = app.add_subcommand("merge", "combine romie check shards' results into one summary, JUnit file and check.json");
   m->add_option("RESULTDIR", a->dirs, "romie check --out folders (or their check.json)")->required();
   m->add_option("--junit", a->junit, "write the merged JUnit XML here");
-  m->add_option("--out", a->out, "write the merged check.json, report.html and summary.md into this folder");
+  m->add_option("--out", a->out, "write the merged check.json, report.html and summary.md (and a sweep's sweep.csv, sweep-stats.csv) into this folder");
+  m->add_option("--gl", a->gl, "GL backend for a sweep report's best and worst frames: osmesa or egl")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   return {m, [a] { return run_merge(*a); }};
 }
 

@@ -3,6 +3,7 @@
 // list of these; `romie merge` reads shards' lists back, so they round-trip through JSON.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -36,6 +37,8 @@ struct ScenarioResult {
   int drill_stops = 0, collisions = 0;
   std::size_t sites_total = 0, sites_skipped = 0;
   double sim_time_s = 0, wall_time_s = 0;
+  double distance_driven_m = 0;
+  double time_to_complete_s = std::nan("");  // NaN unless it completed
 
   bool is_error() const { return status != CheckStatus::Passed && status != CheckStatus::Failed; }
 };

@@ -27,6 +27,14 @@ std::string paired_bars(const std::string& title, const std::string& y_label, co
 std::string stacked_bar(const std::string& title, const std::vector<std::pair<std::string, double>>& parts, const std::string& unit,
                         int width = 720);
 
+// a box per group (label, values): the box from the lower to the upper quartile with the median,
+// whiskers to the least and greatest value, each value's count under its label
+std::string box_plot(const std::string& title, const std::string& y_label, const std::vector<std::pair<std::string, std::vector<double>>>& groups,
+                     int width = 720, int height = 260);
+
+// the q-quantile (0..1) of sorted values, linearly interpolated (NaN when there are none)
+double quantile(const std::vector<double>& sorted, double q);
+
 // text safe in HTML and SVG
 std::string escape(const std::string& text);
 

@@ -53,6 +53,9 @@ void read_run_directory(const std::string& dir, ScenarioResult* r) {
     r->sites_skipped = m.at("sites_skipped").get<std::size_t>();
     r->sim_time_s = m.at("sim_time_s").get<double>();
     r->wall_time_s = m.at("wall_time_s").get<double>();
+    r->distance_driven_m = m.at("distance_driven_m").get<double>();
+    const nlohmann::json& ttc = m.at("time_to_complete_s");
+    r->time_to_complete_s = ttc.is_number() ? ttc.get<double>() : std::nan("");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("not the metrics.json of a run: ") + e.what());
   }
@@ -83,7 +86,9 @@ nlohmann::json to_json(const ScenarioResult& r) {
           {"sites_skipped", r.sites_skipped},
           {"collisions", r.collisions},
           {"sim_time_s", r.sim_time_s},
-          {"wall_time_s", r.wall_time_s}};
+          {"wall_time_s", r.wall_time_s},
+          {"distance_driven_m", r.distance_driven_m},
+          {"time_to_complete_s", std::isfinite(r.time_to_complete_s) ? nlohmann::json(r.time_to_complete_s) : nlohmann::json(nullptr)}};
 }
 
 ScenarioResult result_from_json(const nlohmann::json& j, const std::string& where) {
@@ -104,6 +109,9 @@ ScenarioResult result_from_json(const nlohmann::json& j, const std::string& wher
     r.collisions = j.at("collisions").get<int>();
     r.sim_time_s = j.at("sim_time_s").get<double>();
     r.wall_time_s = j.at("wall_time_s").get<double>();
+    r.distance_driven_m = j.value("distance_driven_m", 0.0);
+    const nlohmann::json ttc = j.value("time_to_complete_s", nlohmann::json());
+    r.time_to_complete_s = ttc.is_number() ? ttc.get<double>() : std::nan("");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where, 0, std::string("not a romie check result: ") + e.what());
   }

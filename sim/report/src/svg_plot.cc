@@ -155,4 +155,51 @@ std::string stacked_bar(const std::string& title, const std::vector<std::pair<st
   return o.str();
 }
 
+double quantile(const std::vector<double>& v, double q) {
+  if (v.empty()) return std::nan("");
+  const double at = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(at)), hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
+}
+
+std::string box_plot(const std::string& title, const std::string& y_label, const std::vector<std::pair<std::string, std::vector<double>>>& groups,
+                     int width, int height) {
+  double y0 = 1e300, y1 = -1e300;
+  for (const auto& g : groups)
+    for (double v : g.second) y0 = std::min(y0, v), y1 = std::max(y1, v);
+  if (y0 > y1) y0 = 0, y1 = 1;
+  if (y1 - y0 < 1e-9) y0 -= 1, y1 += 1;
+  const double ys = tick_step(y0, y1);
+  y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
+  const double left = 70, right = 20, top = 30, bottom = 56, pw = width - left - right, ph = height - top - bottom;
+  const auto Y = [&](double v) { return top + ph * (1 - (v - y0) / (y1 - y0)); };
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << " " << height
+    << "\" role=\"img\" aria-label=\"" << escape(title) << "\" font-family=\"sans-serif\" font-size=\"12\">";
+  o << "<text x=\"" << left << "\" y=\"18\" font-weight=\"bold\">" << escape(title) << "</text>";
+  for (double v = y0; v <= y1 + ys / 2; v += ys)
+    o << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << num(Y(v)) << "\" y2=\"" << num(Y(v)) << "\" stroke=\"#ddd\"/><text x=\""
+      << left - 6 << "\" y=\"" << num(Y(v) + 4) << "\" text-anchor=\"end\">" << tick_label(v) << "</text>";
+  o << "<text transform=\"translate(14," << num(top + ph / 2) << ") rotate(-90)\" text-anchor=\"middle\">" << escape(y_label) << "</text>";
+  const double slot = pw / std::max<std::size_t>(1, groups.size()), bw = std::min(60.0, slot * 0.5);
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    std::vector<double> v = groups[k].second;
+    std::sort(v.begin(), v.end());
+    const double cx = left + slot * (static_cast<double>(k) + 0.5);
+    o << "<text x=\"" << num(cx) << "\" y=\"" << num(top + ph + 18) << "\" text-anchor=\"middle\">" << escape(groups[k].first) << "</text>";
+    o << "<text x=\"" << num(cx) << "\" y=\"" << num(top + ph + 34) << "\" text-anchor=\"middle\" fill=\"#555\">n = " << v.size() << "</text>";
+    if (v.empty()) continue;
+    const double q1 = Y(quantile(v, 0.25)), med = Y(quantile(v, 0.5)), q3 = Y(quantile(v, 0.75));
+    o << "<line x1=\"" << num(cx) << "\" x2=\"" << num(cx) << "\" y1=\"" << num(Y(v.front())) << "\" y2=\"" << num(Y(v.back()))
+      << "\" stroke=\"#333\"/>";
+    for (double w : {v.front(), v.back()})
+      o << "<line x1=\"" << num(cx - bw / 4) << "\" x2=\"" << num(cx + bw / 4) << "\" y1=\"" << num(Y(w)) << "\" y2=\"" << num(Y(w)) << "\" stroke=\"#333\"/>";
+    o << "<rect x=\"" << num(cx - bw / 2) << "\" y=\"" << num(q3) << "\" width=\"" << num(bw) << "\" height=\"" << num(std::max(1.0, q1 - q3))
+      << "\" fill=\"#c9d6f2\" stroke=\"#1f4fbf\"/><line x1=\"" << num(cx - bw / 2) << "\" x2=\"" << num(cx + bw / 2) << "\" y1=\"" << num(med)
+      << "\" y2=\"" << num(med) << "\" stroke=\"#000\" stroke-width=\"3\"/>";
+  }
+  o << "</svg>";
+  return o.str();
+}
+
 }  // namespace romie::sim::svg
