@@ -69,3 +69,9 @@ foreach(name blocked-site wall-detour corridor enclosed-site one-ring-lidar boul
             --out ${CMAKE_BINARY_DIR}/scenario-checks/${name} --junit ${CMAKE_BINARY_DIR}/scenario-checks/${name}.xml)
   set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
+
+# a sweep as a Slurm job array on a local single-node Slurm, merged, against the one-process
+# sweep (label `slurm`; skipped, saying why, where Slurm cannot start)
+add_test(NAME slurm.SweepArrayMergesToTheOneProcessTable
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/sweep_array_test.sh $<TARGET_FILE:romie> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.SweepArrayMergesToTheOneProcessTable PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package the project needs to build and test (idempotent; run as root).
 # clang-14 and libFuzzer build the fuzz targets (tools/fuzz.sh); OSMesa, EGL and libpng draw the
-# frames (sim/render); pugixml writes JUnit; Boost.Geometry grids polygons.
+# frames (sim/render); pugixml writes JUnit; Boost.Geometry grids polygons; Slurm and munge run the
+# sweep-as-a-job-array test on a local single-node Slurm (tools/slurm/local-slurm.sh).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkgconf
@@ -10,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev libssl-dev libpugixml-dev libboost-dev
   libosmesa6-dev libegl-dev libpng-dev
   clang-14 libfuzzer-14-dev
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The sanitizer half of CI: the unit tests built with clang-14, AddressSanitizer and UBSan
 # (build-san/, shared with the fuzz targets), run by ctest without the whole-mission tests
-# (MissionLong.*) and the scenario suite's runs (label scenario: the same code as the mission
-# tests, at several times the cost), then every fuzz target for SECONDS (default 30) as a
+# (MissionLong.*), the scenario suite's runs (label scenario: the same code as the mission
+# tests, at several times the cost) and the Slurm array (label slurm: the same runs again), then every fuzz target for SECONDS (default 30) as a
 # regression check. LeakSanitizer passes over leaks inside Mesa only (tests/lsan.supp).
 # Usage: tools/run-sanitized.sh [SECONDS]
 set -euo pipefail
@@ -11,5 +11,5 @@ bash tools/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROMIE_FUZZ=ON >/dev/null
 cmake --build build-san -j2
 supp="$PWD/tests/lsan.supp"  # absolute: ctest runs from build-san/
-(cd build-san && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$supp UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE scenario --output-on-failure)
+(cd build-san && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$supp UBSAN_OPTIONS=print_stacktrace=1 ctest -j2 -E 'MissionLong' -LE 'scenario|slurm' --output-on-failure)
 bash tools/fuzz.sh "${1:-30}"
