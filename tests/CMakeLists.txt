@@ -25,6 +25,7 @@ add_executable(romie_tests
   sim/mission/leg_test.cc
   sim/mission/mission_test.cc
   sim/mission/observer_test.cc
+  sim/mission/sweep_file_test.cc
   sim/mission/site_grid_scenario_test.cc
   sim/navigation/grid_planner_test.cc
   sim/navigation/path_follower_test.cc
@@ -38,6 +39,7 @@ add_executable(romie_tests
   sim/world/world_file_test.cc
   tools/check_cli_test.cc
   tools/cli_test.cc
+  tools/sweep_cli_test.cc
 )
 if(ROMIE_RENDER)  # the frames' tests need a GL backend
   target_sources(romie_tests PRIVATE sim/render/top_down_test.cc tools/render_cli_test.cc)
