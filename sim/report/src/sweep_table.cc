@@ -21,6 +21,8 @@ namespace {
 
 using svg::escape;
 
+constexpr std::size_t kMaxRowsPerAxis = 12;  // an axis with more values is left to sweep-stats.csv in the report
+
 struct Figure {
   const char* name;
   int digits;  // in sweep.csv
@@ -156,7 +158,12 @@ std::string sweep_report_html(const std::string& name, const std::vector<std::st
   h << "<h2>Statistics per axis value</h2><table><tr><th>axis</th><th>value</th><th>variants run</th>";
   for (const Figure& f : figures()) h << "<th>" << escape(f.name) << "<br>mean (sd) [min, max]</th>";
   h << "</tr>";
-  for (std::size_t a = 0; a < axes.size(); ++a)
+  std::vector<std::string> long_axes;  // too many values to read as rows: sweep-stats.csv has them
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (values[a].size() > kMaxRowsPerAxis) {
+      long_axes.push_back(axes[a] + " (" + std::to_string(values[a].size()) + " values)");
+      continue;
+    }
     for (const std::string& v : values[a]) {
       h << "<tr><td><code>" << escape(axes[a]) << "</code></td><td>" << escape(v) << "</td><td class=\"num\">" << column(rows, a, v, figures()[1]).size() << "</td>";
       for (const Figure& f : figures()) {
@@ -165,11 +172,17 @@ std::string sweep_report_html(const std::string& name, const std::vector<std::st
       }
       h << "</tr>";
     }
+  }
   h << "</table>";
+  if (!long_axes.empty()) {
+    h << "<p>Per value of ";
+    for (std::size_t k = 0; k < long_axes.size(); ++k) h << (k ? ", " : "") << "<code>" << escape(long_axes[k]) << "</code>";
+    h << ": in sweep-stats.csv (too many to read here).</p>";
+  }
   // box plots per axis that varies
   h << "<h2>Per axis</h2>";
   for (std::size_t a = 0; a < axes.size(); ++a) {
-    if (values[a].size() < 2) continue;
+    if (values[a].size() < 2 || values[a].size() > kMaxRowsPerAxis) continue;
     for (std::size_t k : {std::size_t{0}, std::size_t{1}}) {
       std::vector<std::pair<std::string, std::vector<double>>> groups;
       for (const std::string& v : values[a]) {
