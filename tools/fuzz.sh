@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 bash tools/install-deps.sh
-targets=(fuzz_sites fuzz_world fuzz_scenario fuzz_urdf fuzz_robot_params fuzz_polygon)
+targets=(fuzz_sites fuzz_world fuzz_scenario fuzz_urdf fuzz_robot_params fuzz_polygon fuzz_sweep)
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROMIE_FUZZ=ON >/dev/null
 cmake --build build-san -j2 --target "${targets[@]}"
 seed() {  # seed TARGET FILE...: copy the bundled files into the target's corpus
@@ -23,6 +23,7 @@ seed fuzz_scenario tests/fuzz/seeds/scenario.yaml tests/fuzz/seeds/scenario_geo.
 seed fuzz_urdf robot/romie.urdf
 seed fuzz_robot_params robot/romie.yaml
 seed fuzz_polygon scenarios/*.geojson tests/fuzz/seeds/keep_outs.geojson
+seed fuzz_sweep tests/fuzz/seeds/sweep.yaml scenarios/*.sweep.yaml
 mkdir -p build-san/findings
 run() {
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

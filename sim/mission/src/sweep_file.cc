@@ -13,7 +13,7 @@ namespace romie::sim {
 
 namespace {
 
-constexpr std::size_t kMaxVariants = 1000000;
+constexpr std::size_t kMaxVariants = 100000;  // 100 000 missions of two seconds: 55 CPU hours
 
 std::string flow_text(const YAML::Node& n) {
   YAML::Emitter e;
