@@ -7,6 +7,9 @@
 // without it, Boost 1.74 rescales coordinates to integers for robustness and overflows them on
 // far-apart vertices (UBSan, found by fuzz_polygon); later Boost versions made this the default
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
+// Boost 1.74's geometry includes a header of its own it has deprecated; the note it prints on
+// every build is Boost's business, not ours
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <nlohmann/json.hpp>
 
