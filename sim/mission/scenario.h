@@ -63,6 +63,11 @@ struct Scenario {
 // given in lat/lon for a planar world), or the override that is wrong
 Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
+// a name a run directory (out/<name>) can take: 1 to 100 letters, digits, '-', '_' or '.', not
+// starting with '.' (so no name leaves out/ or hides)
+bool is_run_name(const std::string& name);
+extern const char* const kRunNameRule;
+
 // "KEY=VALUE" as --set takes it; throws InputError naming `where`
 ScenarioOverride parse_override(const std::string& text, const std::string& where = "--set");
 

@@ -29,11 +29,8 @@ auto load_input(const yaml::Document& doc, const std::string& key, Scenario* s, 
 
 // a run directory is out/<name>: a name that could leave it, or that no file system takes, is refused
 void check_name(const yaml::Document& doc, const std::string& name) {
-  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-  });
-  if (!name.empty() && name.size() <= 100 && plain && name[0] != '.') return;
-  const std::string rule = "1 to 100 letters, digits, '-', '_' or '.', not starting with '.'";
+  if (is_run_name(name)) return;
+  const std::string rule = kRunNameRule;
   if (!doc.root["name"].IsDefined())
     yaml::fail(doc, doc.root, "name", "missing, and the file's name '" + excerpt(name) + "' is not a run name (" + rule + "): give the scenario a name");
   yaml::fail(doc, doc.root["name"], "name", "'" + excerpt(name) + "' is not a run name: " + rule);
@@ -93,6 +90,15 @@ void apply(yaml::Document& doc, const ScenarioOverride& o) {
 }
 
 }  // namespace
+
+const char* const kRunNameRule = "1 to 100 letters, digits, '-', '_' or '.', not starting with '.'";
+
+bool is_run_name(const std::string& name) {
+  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+  return !name.empty() && name.size() <= 100 && plain && name[0] != '.';
+}
 
 ScenarioOverride parse_override(const std::string& text, const std::string& where) {
   const std::size_t eq = text.find('=');

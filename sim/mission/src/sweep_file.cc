@@ -43,6 +43,8 @@ Sweep load_sweep(const std::string& path) {
       break;
     }
   w.name = yaml::text(doc, doc.root, "name", stem);
+  if (!is_run_name(w.name))  // its results go to out/<name> by default
+    yaml::fail(doc, doc.root["name"].IsDefined() ? doc.root["name"] : doc.root, "name", "'" + excerpt(w.name) + "' is not a run name: " + kRunNameRule);
   const std::string given = yaml::text(doc, doc.root, "scenario", "", true);
   w.scenario = yaml::resolve_path(doc, given);
   // the base must load as it is: its own mistakes are its file's

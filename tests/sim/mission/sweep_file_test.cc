@@ -81,6 +81,7 @@ TEST(SweepFile, MistakesNameTheSweepFilesLineAndKey) {
       {sweep_text("axes: {seed: [1]}\nexclude:\n  - {seed: 1}\n"), "exclude: leaves no variant", 4},
       {sweep_text("axes: {seed: [1]}\nsample: {count: 0}\n"), "sample.count", 3},
       {sweep_text("axis: {seed: [1]}\n"), "axis: unknown key", 0},
+      {sweep_text("name: ../up\naxes: {seed: [1]}\n"), "name: '../up' is not a run name", 2},
       {"scenario: nowhere.yaml\naxes: {seed: [1]}\n", "cannot open", 0},
   };
   for (const Case& c : cases) {
