@@ -10,7 +10,8 @@
 namespace romie::tools {
 
 nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
-  const sim::WorldDescription world = sim::load_world(c.world);
+  sim::WorldDescription world = sim::load_world(c.world);
+  for (sim::ObstacleField& f : world.fields) f.count = std::lround(static_cast<double>(f.count) * c.obstacle_density);
   const robot::RobotDescription robot = robot::load_robot(c.robot);
   const Eigen::Vector3d start = world.start.value_or(Eigen::Vector3d::Zero());
   const std::vector<sim::Obstacle> obstacles = sim::place_obstacles(world, sim::keep_out_points(world, {start.head<2>()}));

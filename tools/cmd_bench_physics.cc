@@ -30,6 +30,8 @@ Command add_bench_physics_command(CLI::App& app) {
   bp->add_option("--seconds", c->sim_seconds, "simulated seconds to drive")->capture_default_str();
   bp->add_option("--step", c->step_s, "physics step (s)")->capture_default_str();
   bp->add_option("--solver-iterations", c->solver_iterations, "Bullet solver iterations per step")->capture_default_str();
+  bp->add_option("--obstacle-density", c->obstacle_density, "scale the world's generated obstacles' counts (the obstacles' share of a step)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   return {bp, [c] { return run_bench_physics(*c); }};
 }
 
