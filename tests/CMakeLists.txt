@@ -76,4 +76,4 @@ endforeach()
 # sweep (label `slurm`; skipped, saying why, where Slurm cannot start)
 add_test(NAME slurm.SweepArrayMergesToTheOneProcessTable
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/sweep_array_test.sh $<TARGET_FILE:romie> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.SweepArrayMergesToTheOneProcessTable PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+set_tests_properties(slurm.SweepArrayMergesToTheOneProcessTable PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
