@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/csv_cell.h"
 #include "common/input_error.h"
 #include "common/rounding.h"
 
@@ -29,14 +30,6 @@ void check_plan_type(const std::string& path, bool geographic) {
     throw InputError("--out", 0, "unknown output type '" + path + "' (use .json, .csv or .geojson)");
   if (ext == ".geojson" && !geographic)
     throw InputError("--out", 0, "GeoJSON needs lat,lon sites; write .json or .csv for x,y sites");
-}
-
-// a CSV cell: quoted when it holds a comma or a quote (quotes doubled)
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/base64.h"
+#include "common/csv_cell.h"
 #include "common/input_error.h"
 #include "sim/render/png_file.h"
 #include "sim/render/top_down.h"
@@ -38,14 +39,6 @@ const std::vector<Figure>& figures() {
       {"distance_driven_m", 3, [](const ScenarioResult& r) { return r.distance_driven_m; }},
   };
   return f;
-}
-
-// RFC 4180: a field with a comma, quote or line break goes in quotes, its quotes doubled
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::string number(double v, int digits = 3) {
@@ -106,13 +99,13 @@ std::string end_overview(GlContext& gl, const std::string& dir) {
 std::string sweep_csv(const std::vector<std::string>& axes, const std::vector<SweepRow>& rows) {
   std::ostringstream o;
   o << "id";
-  for (const std::string& a : axes) o << "," << csv_field(a);
+  for (const std::string& a : axes) o << "," << csv_cell(a);
   o << ",status,completed,sim_time_s";
   for (const Figure& f : figures()) o << "," << f.name;
   o << ",sites_total\n";
   for (const SweepRow& r : rows) {
-    o << csv_field(r.result.name);
-    for (const std::string& v : r.values) o << "," << csv_field(v);
+    o << csv_cell(r.result.name);
+    for (const std::string& v : r.values) o << "," << csv_cell(v);
     o << "," << to_string(r.result.status);
     if (!ran(r.result)) {
       o << ",,";
@@ -135,7 +128,7 @@ std::string sweep_stats_csv(const std::vector<std::string>& axes, const std::vec
     for (const std::string& v : values[a])
       for (const Figure& f : figures()) {
         const Stats s = stats_of(column(rows, a, v, f));
-        o << csv_field(axes[a]) << "," << csv_field(v) << "," << f.name << "," << s.n << "," << number(s.mean) << "," << number(s.sd) << ","
+        o << csv_cell(axes[a]) << "," << csv_cell(v) << "," << f.name << "," << s.n << "," << number(s.mean) << "," << number(s.sd) << ","
           << number(s.min) << "," << number(s.max) << "\n";
       }
   return o.str();
