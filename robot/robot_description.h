@@ -56,6 +56,8 @@ struct AugerParams {
   int body = -1;
   double stroke_m = 0;        // upper - lower limit of the prismatic joint
   double feed_speed_mps = 0;  // its velocity limit
+  // the time to lower it through its stroke (or raise it); 0 without an auger
+  double feed_time_s() const { return feed_speed_mps > 0 ? stroke_m / feed_speed_mps : 0.0; }
 };
 
 // the robot's horizontal extent in base_link's frame at zero joint positions (collision shapes)

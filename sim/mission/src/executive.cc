@@ -27,7 +27,7 @@ void drill(RunState& s, Scheduler& scheduler, int site) {
   scheduler.sample();
   scheduler.record(DrillStartEvent{site, error});
   const robot::AugerParams& auger = s.scenario.robot.auger;
-  const double feed = auger.stroke_m / auger.feed_speed_mps;
+  const double feed = auger.feed_time_s();
   scheduler.hold(feed);
   s.physics->robot().place_auger(auger.stroke_m);
   scheduler.hold(s.scenario.mission.drill_time_s);

@@ -147,22 +147,21 @@ void annotate(Image& img, const Scene& scene, double t, const TopDownView& v, co
                frame_clock(t) + "   " + std::to_string(drilled) + " of " + std::to_string(scene.sites.size()) + " drilled, " +
                    std::to_string(skipped) + " skipped");
   // legend, bottom left
-  const std::vector<std::pair<Rgb8, std::string>> keys = {{palette::kToDo, "site to do"},        {palette::kDrilled, "drilled"},
-                                                          {palette::kSkipped, "skipped"},        {palette::kNotReached, "not reached"},
-                                                          {palette::kRobot, "robot"},            {palette::kObstacle, "obstacle"},
-                                                          {palette::kPlanned, "planned (dashed)"}, {palette::kDriven, "driven"}};
-  std::vector<std::pair<Rgb8, std::string>> all = keys;
-  if (overlay && overlay->map) all.push_back({palette::kMapped, "mapped (OctoMap)"});
-  if (overlay && overlay->lidar) all.push_back({palette::kLidarHit, "lidar: obstacle"}), all.push_back({palette::kLidarGround, "lidar: ground"});
+  std::vector<std::pair<Rgb8, std::string>> keys = {{palette::kToDo, "site to do"},        {palette::kDrilled, "drilled"},
+                                                    {palette::kSkipped, "skipped"},        {palette::kNotReached, "not reached"},
+                                                    {palette::kRobot, "robot"},            {palette::kObstacle, "obstacle"},
+                                                    {palette::kPlanned, "planned (dashed)"}, {palette::kDriven, "driven"}};
+  if (overlay && overlay->map) keys.push_back({palette::kMapped, "mapped (OctoMap)"});
+  if (overlay && overlay->lidar) keys.push_back({palette::kLidarHit, "lidar: obstacle"}), keys.push_back({palette::kLidarGround, "lidar: ground"});
   int lw = 0;
-  for (const auto& k : all) lw = std::max(lw, label.width(k.second));
-  const int row = small + 6, lh = row * static_cast<int>(all.size()) + pad, top = v.height_px - lh - pad;
+  for (const auto& k : keys) lw = std::max(lw, label.width(k.second));
+  const int row = small + 6, lh = row * static_cast<int>(keys.size()) + pad, top = v.height_px - lh - pad;
   fill_rect(img, pad, top, pad + lw + 3 * small + pad, top + lh, palette::kPanel, 225);
-  for (std::size_t k = 0; k < all.size(); ++k) {
+  for (std::size_t k = 0; k < keys.size(); ++k) {
     const int y = top + pad / 2 + static_cast<int>(k) * row;
     fill_rect(img, pad + 4, y + 2, pad + 4 + small, y + small - 1, palette::kDriven);
-    fill_rect(img, pad + 5, y + 3, pad + 3 + small, y + small - 2, all[k].first);
-    label.draw(img, pad + 8 + small + 4, y + small - 2, all[k].second, palette::kText);
+    fill_rect(img, pad + 5, y + 3, pad + 3 + small, y + small - 2, keys[k].first);
+    label.draw(img, pad + 8 + small + 4, y + small - 2, keys[k].second, palette::kText);
   }
   // scale bar, bottom right: one grid step
   const double step = grid_step_m(v);

@@ -96,7 +96,7 @@ nlohmann::json scene_json(const Scenario& s, const RunRecord& run) {
   return {{"format", 1},
           {"robot_shapes", robot_shapes(s.robot)},
           {"auger_drop_m", to_mm(s.robot.auger.stroke_m)},
-          {"auger_feed_s", to_ms(s.robot.auger.feed_speed_mps > 0 ? s.robot.auger.stroke_m / s.robot.auger.feed_speed_mps : 0.0)},
+          {"auger_feed_s", to_ms(s.robot.auger.feed_time_s())},
           {"sites", sites},
           {"obstacles", obstacles},
           {"robot_footprint_m", {{"front", to_mm(f.front)}, {"rear", to_mm(f.rear)}, {"half_width", to_mm(f.half_width())}}},
