@@ -48,13 +48,19 @@ void check_out_folder(const std::string& out) {
 
 namespace {
 
-// a result without a run: it would not load, or was never started
-sim::ScenarioResult unrun(const ListedScenario& s, const std::string& out, sim::CheckStatus status, const std::string& why) {
+// a listed entry's result, before anything is known of it: which it is and where its run goes
+sim::ScenarioResult result_of(const ListedScenario& s, const std::string& out) {
   sim::ScenarioResult r;
   r.index = s.index;
   r.name = s.name;
   r.path = s.path;
   r.run_directory = out + "/" + s.name;
+  return r;
+}
+
+// a result without a run: it would not load, or was never started
+sim::ScenarioResult unrun(const ListedScenario& s, const std::string& out, sim::CheckStatus status, const std::string& why) {
+  sim::ScenarioResult r = result_of(s, out);
   r.status = status;
   r.error = why;
   return r;
@@ -62,11 +68,7 @@ sim::ScenarioResult unrun(const ListedScenario& s, const std::string& out, sim::
 
 // the result of a scenario whose runs have all ended
 sim::ScenarioResult judge_runs(const ListedScenario& s, const std::string& out, const std::vector<ChildExit>& exits) {
-  sim::ScenarioResult r;
-  r.index = s.index;
-  r.name = s.name;
-  r.path = s.path;
-  r.run_directory = out + "/" + s.name;
+  sim::ScenarioResult r = result_of(s, out);
   const ChildExit& first = exits[0];
   const std::string log = r.run_directory + ".log";
   if (first.signal != 0 || (first.code != 0 && first.code != 1)) {
@@ -121,8 +123,7 @@ std::vector<sim::ScenarioResult> run_suite(const std::vector<ListedScenario>& li
       continue;
     }
     if (already_done && already_done(list[i])) {  // its record is there, for the same inputs and romie
-      results[i].index = list[i].index, results[i].name = list[i].name, results[i].path = list[i].path;
-      results[i].run_directory = o.out + "/" + list[i].name;
+      results[i] = result_of(list[i], o.out);
       sim::read_run_directory(results[i].run_directory, &results[i]);
       done[i] = 1;
       ++skipped;

@@ -48,6 +48,8 @@ nlohmann::json to_json(const Verdict& v);
 // "pass drill_stops: expected == 5, got 5"; "FAIL collisions: ..."; a must_fail bound that did not
 // hold: "pass collisions: expected to fail <= 0, got 6"
 std::string verdict_line(const Verdict& v);
+// the same without its "pass "/"FAIL " word: "drill_stops: expected == 5, got 4"
+std::string verdict_text(const Verdict& v);
 Verdict verdict_from_json(const nlohmann::json& j);  // of to_json's object; throws nlohmann's errors
 
 }  // namespace romie::sim

@@ -112,9 +112,9 @@ nlohmann::json to_json(const Verdict& v) {
   return j;
 }
 
-std::string verdict_line(const Verdict& v) {
-  return std::string(v.ok() ? "pass " : "FAIL ") + v.name + ": expected " + (v.must_fail ? "to fail " : "") + v.expected + ", got " + v.actual;
-}
+std::string verdict_text(const Verdict& v) { return v.name + ": expected " + (v.must_fail ? "to fail " : "") + v.expected + ", got " + v.actual; }
+
+std::string verdict_line(const Verdict& v) { return std::string(v.ok() ? "pass " : "FAIL ") + verdict_text(v); }
 
 Verdict verdict_from_json(const nlohmann::json& j) {
   Verdict v;

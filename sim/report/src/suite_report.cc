@@ -31,7 +31,7 @@ std::vector<std::string> problems(const ScenarioResult& r) {
   std::vector<std::string> out;
   if (r.is_error()) out.push_back(std::string(to_string(r.status)) + ": " + r.error);
   for (const Verdict& v : r.verdicts)
-    if (!v.ok()) out.push_back(v.name + ": expected " + (v.must_fail ? "to fail " : "") + v.expected + ", got " + v.actual);
+    if (!v.ok()) out.push_back(verdict_text(v));
   return out;
 }
 
