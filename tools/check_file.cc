@@ -19,7 +19,7 @@ void write_check_file(const std::string& dir, const CheckFile& f) {
   }
   for (const sim::ScenarioResult& r : f.results) results.push_back(sim::to_json(r));
   nlohmann::json j = {{"romie", f.romie}, {"shard", f.shard}, {"list", list}, {"results", results}};
-  if (!f.sweep.empty()) j["sweep"] = {{"file", f.sweep}, {"axes", f.axes}};
+  if (!f.sweep.empty()) j["sweep"] = {{"file", f.sweep}, {"name", f.sweep_name}, {"axes", f.axes}};
   write_file_atomically(dir + "/check.json", j.dump(2) + "\n", "--out");
 }
 
@@ -41,6 +41,7 @@ CheckFile read_check_file(const std::string& path) {
     }
     if (j.contains("sweep")) {
       f.sweep = j["sweep"].at("file").get<std::string>();
+      f.sweep_name = j["sweep"].at("name").get<std::string>();
       f.axes = j["sweep"].at("axes").get<std::vector<std::string>>();
       for (const ListedScenario& l : f.list)
         if (l.sets.size() != f.axes.size()) throw InputError(file, 0, "variant '" + l.name + "' does not set every axis");

@@ -17,6 +17,7 @@ struct CheckFile {
   std::vector<ListedScenario> list;   // the whole list (index, name, path)
   std::vector<sim::ScenarioResult> results;  // in list order
   std::string sweep;                  // the sweep file the list came from ("" for a scenario list)
+  std::string sweep_name;             // and its name (`name:`, or the file's stem)
   std::vector<std::string> axes;      // its axes' keys, in order (each listed variant sets them)
 };
 

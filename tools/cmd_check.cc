@@ -56,7 +56,7 @@ int run_check(const CheckArgs& a) {
 
   std::vector<sim::ScenarioResult> results = run_suite(list, {a.out, a.jobs, a.repeat, a.render});
 
-  CheckFile file{version(), a.shard, whole, results, "", {}};
+  CheckFile file{version(), a.shard, whole, results, "", "", {}};
   write_check_file(a.out, file);
   write_file_atomically(a.out + "/report.html", sim::suite_report_html(results, version(), a.out), "--out");
   write_file_atomically(a.out + "/summary.md", sim::suite_summary_markdown(results, version()), "--out");

@@ -38,6 +38,7 @@ int run_merge(const MergeArgs& a) {
       merged.romie = f.romie;
       merged.list = f.list;
       merged.sweep = f.sweep;
+      merged.sweep_name = f.sweep_name;
       merged.axes = f.axes;
       merged.results.resize(f.list.size());
       from.resize(f.list.size());

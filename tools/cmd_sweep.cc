@@ -101,7 +101,7 @@ int run_sweep(const SweepArgs& a) {
   const std::vector<sim::ScenarioResult> results =
       run_suite(list, {out, a.jobs, 1, a.render}, [&](const ListedScenario& l) { return has_record(l, out); }, &skipped);
   if (skipped > 0) std::cout << "romie sweep: " << skipped << " variants already had their record in " << out << " and were not run again" << std::endl;
-  CheckFile file{version(), a.shard, whole, results, w.path, {}};
+  CheckFile file{version(), a.shard, whole, results, w.path, w.name, {}};
   for (const sim::SweepAxis& ax : w.axes) file.axes.push_back(ax.key);
   write_check_file(out, file);
   write_sweep_outputs(out, file, a.gl);

@@ -1,6 +1,5 @@
 #include "tools/sweep_output.h"
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -28,15 +27,9 @@ void write_sweep_outputs(const std::string& out, const CheckFile& f, const std::
       std::cerr << "romie: the sweep report goes without frames: " << e.what() << "\n";
     }
   }
-  std::string name = std::filesystem::path(f.sweep).filename().string();  // its file's name less .sweep.yaml
-  for (const std::string ext : {".sweep.yaml", ".yaml"})
-    if (name.size() > ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0) {
-      name.resize(name.size() - ext.size());
-      break;
-    }
   write_file_atomically(out + "/sweep.csv", sim::sweep_csv(f.axes, rows), "--out");
   write_file_atomically(out + "/sweep-stats.csv", sim::sweep_stats_csv(f.axes, rows), "--out");
-  write_file_atomically(out + "/report.html", sim::sweep_report_html(name, f.axes, rows, f.romie, gl.get()), "--out");
+  write_file_atomically(out + "/report.html", sim::sweep_report_html(f.sweep_name, f.axes, rows, f.romie, gl.get()), "--out");
   write_file_atomically(out + "/summary.md", sim::suite_summary_markdown(f.results, f.romie), "--out");
 }
 

@@ -62,6 +62,7 @@ TEST(CliSweep, RunsShardsSkipsWhatIsRecordedAndMergesToTheOneProcessTable) {
   ASSERT_EQ(merged.code, 0) << merged.out << merged.err;
   EXPECT_EQ(read_file(dir.path("merged/sweep.csv")), table);
   EXPECT_EQ(read_file(dir.path("merged/sweep-stats.csv")), read_file(dir.path("one/sweep-stats.csv")));
+  EXPECT_NE(read_file(dir.path("merged/report.html")).find("<h1>Sweep seeds "), std::string::npos);  // the sweep's name, from check.json
 
   // a scenario check's results do not merge with a sweep's
   ASSERT_EQ(romie("check " + std::string(ROMIE_SOURCE_DIR) + "/scenarios/wall-detour.yaml --out " + dir.path("c"), dir, "c").code, 0);
