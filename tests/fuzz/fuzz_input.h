@@ -38,6 +38,21 @@ inline std::string read(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// once per process, the files a scenario may name, beside the input: world.yaml (test-blocked),
+// romie.yaml and romie.urdf, sites.csv (blocked-site's), ity.csv and ity-open.yaml
+inline void lay_out_scenario_inputs() {
+  static const bool done = [] {
+    write("world.yaml", read(ROMIE_SOURCE_DIR "/worlds/test-blocked.yaml"));
+    write("romie.yaml", read(ROMIE_SOURCE_DIR "/robot/romie.yaml"));
+    write("romie.urdf", read(ROMIE_SOURCE_DIR "/robot/romie.urdf"));
+    write("sites.csv", read(ROMIE_SOURCE_DIR "/scenarios/blocked-site.sites.csv"));
+    write("ity.csv", read(ROMIE_SOURCE_DIR "/data/ity/ity_20.csv"));
+    write("ity-open.yaml", read(ROMIE_SOURCE_DIR "/worlds/ity-open.yaml"));
+    return true;
+  }();
+  (void)done;
+}
+
 // runs `load`; an InputError is the answer to bad input, anything else escapes to libFuzzer as a crash
 template <class Load>
 int accept_or_refuse(Load load) {

@@ -4,26 +4,8 @@
 #include "sim/mission/scenario.h"
 #include "sim/mission/site_checks.h"
 
-namespace {
-
-void lay_out_the_named_files() {
-  static const bool done = [] {
-    namespace f = romie::fuzz;
-    f::write("world.yaml", f::read(ROMIE_SOURCE_DIR "/worlds/test-blocked.yaml"));
-    f::write("romie.yaml", f::read(ROMIE_SOURCE_DIR "/robot/romie.yaml"));
-    f::write("romie.urdf", f::read(ROMIE_SOURCE_DIR "/robot/romie.urdf"));
-    f::write("sites.csv", f::read(ROMIE_SOURCE_DIR "/scenarios/blocked-site.sites.csv"));
-    f::write("ity.csv", f::read(ROMIE_SOURCE_DIR "/data/ity/ity_20.csv"));
-    f::write("ity-open.yaml", f::read(ROMIE_SOURCE_DIR "/worlds/ity-open.yaml"));
-    return true;
-  }();
-  (void)done;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  lay_out_the_named_files();
+  romie::fuzz::lay_out_scenario_inputs();
   const std::string path = romie::fuzz::write("scenario.yaml", data, size);
   return romie::fuzz::accept_or_refuse([&] {
     const romie::sim::Scenario s = romie::sim::load_scenario(path);

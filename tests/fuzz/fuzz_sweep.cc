@@ -4,26 +4,11 @@
 #include "fuzz_input.h"
 #include "sim/mission/sweep.h"
 
-namespace {
-
-void lay_out_the_named_files() {
-  static const bool done = [] {
-    namespace f = romie::fuzz;
-    f::write("base.yaml", f::read(ROMIE_SOURCE_DIR "/tests/fuzz/seeds/scenario.yaml"));
-    f::write("world.yaml", f::read(ROMIE_SOURCE_DIR "/worlds/test-blocked.yaml"));
-    f::write("romie.yaml", f::read(ROMIE_SOURCE_DIR "/robot/romie.yaml"));
-    f::write("romie.urdf", f::read(ROMIE_SOURCE_DIR "/robot/romie.urdf"));
-    f::write("sites.csv", f::read(ROMIE_SOURCE_DIR "/scenarios/blocked-site.sites.csv"));
-    return true;
-  }();
-  (void)done;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1024) return -1;  // not added to the corpus
-  lay_out_the_named_files();
+  romie::fuzz::lay_out_scenario_inputs();
+  static const std::string base = romie::fuzz::write("base.yaml", romie::fuzz::read(ROMIE_SOURCE_DIR "/tests/fuzz/seeds/scenario.yaml"));
+  (void)base;
   const std::string path = romie::fuzz::write("s.sweep.yaml", data, size);
   return romie::fuzz::accept_or_refuse([&] {
     const romie::sim::Sweep w = romie::sim::load_sweep(path);
