@@ -1,5 +1,8 @@
 add_library(romie_robot
   src/bullet_robot.cc
+  src/raycast_robot.cc
+  src/rigid_parts.cc
+  src/robot_model.cc
   src/drive_model.cc
   src/robot_description.cc
   src/urdf_tree.cc

@@ -9,8 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "robot/drive_model.h"
-#include "robot/robot_description.h"
+#include "robot/robot_model.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
@@ -22,42 +21,26 @@ class btCollisionObject;
 
 namespace romie::robot {
 
-// Bullet collision filter of the robot's colliders: bodies that touch the ground use `mask`,
-// the others (the auger) `mask_without_ground`
-struct CollisionFilter {
-  int group = 1;
-  int mask = -1;
-  int mask_without_ground = -1;
-};
-
-// what a collider of the robot stores as its user index: this value minus the body index
-constexpr int kRobotUserIndexBase = -1000;
-
-class BulletRobot final {
+class BulletRobot final : public RobotModel {
  public:
   // builds the robot with base_link at `base_link_pose` (world frame) and adds it to `world`;
   // `step_s` is the physics step (motor impulses are torque x step)
   BulletRobot(const RobotDescription& description, btMultiBodyDynamicsWorld* world, const Eigen::Isometry3d& base_link_pose,
               const CollisionFilter& filter, double step_s);
-  ~BulletRobot();
+  ~BulletRobot() override;
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;
 
-  // wheel speed targets (rad/s, positive forward) for the next steps
-  void set_wheel_speeds(const WheelSpeeds& speeds);
-  // auger extension target in [0, stroke], reached at the feed speed
-  void set_auger_target(double extension_m);
-  double auger_extension() const;
-  // put the auger at `extension_m` at once (stationary drilling, no physics stepped)
-  void place_auger(double extension_m);
-  // call before every physics step: updates the auger feed motor
-  void before_step();
+  void set_wheel_speeds(const WheelSpeeds& speeds) override;
+  void set_auger_target(double extension_m) override;
+  double auger_extension() const override;
+  void place_auger(double extension_m) override;
+  // updates the auger feed motor
+  void before_step() override;
 
-  // pose of base_link in the world
-  Eigen::Isometry3d base_link_pose() const;
-  // linear velocity of base_link's origin and angular velocity, world frame
-  Eigen::Vector3d base_linear_velocity() const;
-  Eigen::Vector3d base_angular_velocity() const;
+  Eigen::Isometry3d base_link_pose() const override;
+  Eigen::Vector3d base_linear_velocity() const override;
+  Eigen::Vector3d base_angular_velocity() const override;
   // world pose of body i's link frame (for rendering)
   Eigen::Isometry3d body_link_pose(int body) const;
   // the world direction of a wheel's spin axis if `collider` is one of the wheels
@@ -65,8 +48,8 @@ class BulletRobot final {
   // wheel joint speed of body i (rad/s)
   double joint_velocity(int body) const;
 
-  const RobotDescription& description() const { return description_; }
-  const std::vector<btCollisionObject*>& colliders() const { return collider_views_; }
+  const RobotDescription& description() const override { return description_; }
+  const std::vector<btCollisionObject*>& colliders() const override { return collider_views_; }
   btMultiBody* multibody() { return body_.get(); }
 
  private:

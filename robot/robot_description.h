@@ -60,6 +60,14 @@ struct AugerParams {
   double feed_time_s() const { return feed_speed_mps > 0 ? stroke_m / feed_speed_mps : 0.0; }
 };
 
+// the ray-cast model's wheel-ground contact (robot/raycast_robot.h): what neither the URDF nor the
+// multibody needs, since the multibody's wheels are rigid cylinders on rigid ground
+struct RaycastWheelParams {
+  double suspension_stiffness_npm = 60000;  // per wheel: 6 mm of static sag under ROMIE's 156 kg
+  double suspension_damping_ratio = 1.0;    // of each wheel's static load on its spring (1: critically damped)
+  int contact_iterations = 20;              // sequential-impulse passes over the wheels' contact rows per step
+};
+
 // the robot's horizontal extent in base_link's frame at zero joint positions (collision shapes)
 struct Footprint {
   double front = 0, rear = 0, left = 0, right = 0;  // rear and right are negative
@@ -83,6 +91,7 @@ struct RobotDescription {
   double wheel_friction = 1.0;
   LidarParams lidar;
   AugerParams auger;
+  RaycastWheelParams raycast_wheels;
   Footprint footprint;
   double total_mass() const;
   // the body index of a URDF link (merged links map to the body they were merged into), or -1

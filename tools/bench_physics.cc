@@ -18,6 +18,7 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
   sim::PhysicsSettings settings;
   settings.step_s = c.step_s;
   settings.solver_iterations = c.solver_iterations;
+  settings.robot_model = robot::find_model(c.robot_model).value();
 
   const auto t0 = std::chrono::steady_clock::now();
   sim::PhysicsWorld physics(world, obstacles, robot, start, settings);
@@ -44,6 +45,7 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
   return {{"world", world.name},
           {"obstacles", obstacles.size()},
           {"step_s", physics.clock().step_s()},
+          {"robot_model", c.robot_model},
           {"solver_iterations", c.solver_iterations},
           {"steps", steps},
           {"sim_seconds", physics.clock().now_s()},

@@ -14,6 +14,7 @@ struct PhysicsBenchConfig {
   double sim_seconds = 600;
   double step_s = 0.01;
   int solver_iterations = 30;
+  std::string robot_model = "multibody";  // or raycast
   double obstacle_density = 1;  // the world's generated fields' counts scaled (366 -> 2000, 10 000 obstacles)
 };
 

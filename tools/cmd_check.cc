@@ -2,7 +2,7 @@
 // to --jobs at once, judges its expectations from the run directory it wrote, prints a line per
 // scenario and `N passed, M failed`, and writes check.json (and --junit FILE). --repeat N runs
 // each N times and fails it when their records differ; --shard I/N runs a slice of the list;
-// --list prints the list (--json for a CI matrix). Exit: 0 passed, 1 failed, 2 bad input, 3 crashed.
+// --list prints the list (--json for a CI matrix); --set KEY=VALUE sets a key over every scenario. Exit: 0 passed, 1 failed, 2 bad input, 3 crashed.
 
 #include <filesystem>
 #include <iostream>
@@ -14,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/input_error.h"
 #include "common/version.h"
+#include "sim/mission/scenario.h"
 #include "sim/report/junit.h"
 #include "sim/report/suite_report.h"
 #include "tools/check_file.h"
@@ -28,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CheckArgs {
-  std::vector<std::string> scenarios;
+  std::vector<std::string> scenarios, sets;
   std::string junit, out = "out/check", shard = "1/1";
   int jobs = 0, repeat = 1;
   bool list = false, json = false, render = false;
@@ -46,7 +47,15 @@ int print_list(const std::vector<ListedScenario>& list, bool json) {
 }
 
 int run_check(const CheckArgs& a) {
-  const std::vector<ListedScenario> whole = scenario_list(a.scenarios);
+  std::vector<ListedScenario> whole = scenario_list(a.scenarios);
+  // keys set over every scenario (physics.robot_model=raycast: the suite on the other model)
+  std::vector<sim::ScenarioOverride> overrides;
+  for (const std::string& kv : a.sets) overrides.push_back(sim::parse_override(kv, "--set"));
+  for (ListedScenario& s : whole) {
+    if (overrides.empty() || !s.load_error.empty()) continue;
+    sim::load_scenario(s.path, overrides);  // a key that does not fit a scenario is an error now, not in a child
+    s.sets = a.sets;
+  }
   const Shard shard = parse_shard(a.shard);
   const std::vector<ListedScenario> list = in_shard(whole, shard);
   if (a.json && !a.list) throw InputError("--json", 0, "goes with --list");
@@ -72,6 +81,7 @@ Command add_check_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("check", "run scenarios as a CI gate: judge their expectations, print a line each and N passed, M failed");
   c->add_option("SCENARIO", a->scenarios, "scenario files, or folders of them (their *.yaml, by name)")->required();
   c->add_option("--out", a->out, "folder for the run directories and check.json (default: out/check)");
+  c->add_option("--set", a->sets, "set a scenario key over every scenario, as romie run --set KEY=VALUE; repeatable");
   c->add_option("--junit", a->junit, "write JUnit XML here: a testsuite per scenario, a testcase per expectation");
   c->add_option("--jobs", a->jobs, "scenarios at once (default 0: every core this process may use)")->check(CLI::Range(0, 256));
   c->add_option("--shard", a->shard, "run the I-th of N slices of the list (1-based, such as 2/4)");

@@ -33,6 +33,7 @@ int dry_run(const sim::Scenario& scenario, std::uint64_t seed, const std::string
   nlohmann::json plan = {{"scenario", scenario.name}, {"seed", seed},  {"out", out},
                          {"sites", scenario.sites_xy.size()}, {"obstacles", obstacles.size()},
                          {"solver", scenario.mission.solver.empty() ? "default" : scenario.mission.solver},
+                         {"robot_model", robot::model_name(scenario.physics.robot_model)},
                          {"objective", planner::to_string(scenario.mission.objective)},
                          {"sites_against_obstacles", conflicts.size()}};
   nlohmann::json inputs = nlohmann::json::array();

@@ -3,52 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
-#include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
-#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <Eigen/Eigenvalues>
 
 #include "robot/bullet_math.h"
+#include "robot/src/rigid_parts.h"
 
 namespace romie::robot {
-
-namespace {
-
-// the centre-of-mass frame Bullet needs (its inertia is diagonal there) and that diagonal
-Eigen::Isometry3d principal_frame(const Body& b, Eigen::Vector3d* diagonal) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = b.com;
-  const Eigen::Matrix3d& I = b.inertia;
-  const double off = std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2));
-  if (off <= 1e-12 * I.diagonal().cwiseAbs().sum()) {  // already principal: keep the link's axes
-    *diagonal = I.diagonal();
-    return t;
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-  Eigen::Matrix3d axes = eig.eigenvectors();
-  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-  t.linear() = axes;
-  *diagonal = eig.eigenvalues();
-  return t;
-}
-
-std::unique_ptr<btCollisionShape> make_primitive(const CollisionPrimitive& p) {
-  switch (p.kind) {
-    case CollisionPrimitive::Kind::Box: return std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(0.5 * p.size)));
-    case CollisionPrimitive::Kind::Cylinder:
-      return std::make_unique<btCylinderShapeZ>(btVector3(p.size.x(), p.size.x(), 0.5 * p.size.y()));
-    case CollisionPrimitive::Kind::Sphere: return std::make_unique<btSphereShape>(p.size.x());
-  }
-  return nullptr;
-}
-
-}  // namespace
 
 BulletRobot::BulletRobot(const RobotDescription& description, btMultiBodyDynamicsWorld* world,
                          const Eigen::Isometry3d& base_link_pose, const CollisionFilter& filter, double step_s)
@@ -56,7 +21,7 @@ BulletRobot::BulletRobot(const RobotDescription& description, btMultiBodyDynamic
   const std::vector<Body>& bodies = description.bodies;
   const int links = static_cast<int>(bodies.size()) - 1;
   std::vector<Eigen::Vector3d> inertia(bodies.size());
-  for (const Body& b : bodies) com_in_link_.push_back(principal_frame(b, &inertia[com_in_link_.size()]));
+  for (const Body& b : bodies) com_in_link_.push_back(detail::principal_frame(b.com, b.inertia, &inertia[com_in_link_.size()]));
 
   body_ = std::make_unique<btMultiBody>(links, bodies[0].mass, to_bt(inertia[0]), false, false);
   body_->setCanSleep(false);
@@ -90,7 +55,7 @@ BulletRobot::BulletRobot(const RobotDescription& description, btMultiBodyDynamic
     }
     auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(b.shapes.size()));
     for (const CollisionPrimitive& p : b.shapes) {
-      shapes_.push_back(make_primitive(p));
+      shapes_.push_back(detail::make_primitive(p));
       compound->addChildShape(to_bt(Eigen::Isometry3d(com_in_link_[i].inverse() * p.origin)), shapes_.back().get());
     }
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);

@@ -154,8 +154,16 @@ Footprint compute_footprint(const RobotDescription& r) {
   return f;
 }
 
+void read_raycast_wheels(const yaml::Document& doc, const YAML::Node& node, RaycastWheelParams* p) {
+  if (!node.IsDefined()) return;
+  yaml::reject_unknown_keys(doc, node, {"suspension_stiffness_npm", "suspension_damping_ratio", "contact_iterations"}, "raycast_wheels");
+  p->suspension_stiffness_npm = yaml::number(doc, node, "raycast_wheels.suspension_stiffness_npm", p->suspension_stiffness_npm, 100, 1e8);
+  p->suspension_damping_ratio = yaml::number(doc, node, "raycast_wheels.suspension_damping_ratio", p->suspension_damping_ratio, 0, 10);
+  p->contact_iterations = static_cast<int>(yaml::integer(doc, node, "raycast_wheels.contact_iterations", p->contact_iterations, 1, 1000));
+}
+
 RobotDescription build(const yaml::Document& doc) {
-  yaml::reject_unknown_keys(doc, doc.root, {"urdf", "base_link", "body_friction", "wheels", "drive", "lidar", "auger"}, "");
+  yaml::reject_unknown_keys(doc, doc.root, {"urdf", "base_link", "body_friction", "wheels", "drive", "lidar", "auger", "raycast_wheels"}, "");
   RobotDescription r;
   r.params_path = doc.path;
   detail::UrdfTree tree = yaml::load_named(doc, "urdf", [&](const yaml::NamedFile& f) {
@@ -176,6 +184,7 @@ RobotDescription build(const yaml::Document& doc) {
   read_drive(c, yaml::child(doc, doc.root, "drive", true), &r);
   read_lidar(c, yaml::child(doc, doc.root, "lidar", true), &r);
   read_auger(c, yaml::child(doc, doc.root, "auger", true), &r);
+  read_raycast_wheels(doc, yaml::child(doc, doc.root, "raycast_wheels", false), &r.raycast_wheels);
   r.footprint = compute_footprint(r);
   return r;
 }

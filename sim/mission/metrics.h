@@ -43,6 +43,7 @@ struct Metrics {
   std::vector<std::string> site_ids, site_names;  // from the site file, by site index (empty: it gave none)
   double distance_driven_m = 0, planned_length_m = 0;
   std::string solver;
+  std::string robot_model;  // the robot's physics: multibody or raycast
   int collisions = 0;
   double min_clearance_m = 0;
   int replans = 0, recoveries = 0;

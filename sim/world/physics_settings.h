@@ -2,6 +2,8 @@
 // description, read from scenarios, apart from the Bullet world that uses them.
 #pragma once
 
+#include "robot/robot_model.h"
+
 namespace romie::sim {
 
 struct ContactSettings {
@@ -11,6 +13,8 @@ struct ContactSettings {
 };
 
 struct PhysicsSettings {
+  // the robot's physics: the Featherstone multibody (the reference) or one chassis on ray-cast wheels
+  robot::RobotModelKind robot_model = robot::RobotModelKind::Multibody;
   double step_s = 0.01;        // 100 Hz: see sim/README.md for the measured choice
   int solver_iterations = 30;  // fewer leave skid-steer turns 10-60 % slow (friction rows unconverged): see sim/README.md
   ContactSettings contacts;

@@ -1,5 +1,5 @@
-// The Bullet world of one run: flat ground, static obstacles and the robot, stepped at a fixed
-// step by a SimClock. Owns every Bullet object. The static description (WorldDescription,
+// The Bullet world of one run: flat ground, static obstacles and the robot (the model the settings
+// name: multibody or ray-cast wheels), stepped at a fixed step by a SimClock. Owns every Bullet object. The static description (WorldDescription,
 // RobotDescription, the placed obstacles) is passed in and must outlive it; everything that
 // changes during a run (poses, motors, contacts, clock) lives here.
 #pragma once
@@ -9,9 +9,9 @@
 
 #include <Eigen/Geometry>
 
-#include "robot/bullet_robot.h"
 #include "robot/drive_model.h"
 #include "robot/robot_description.h"
+#include "robot/robot_model.h"
 #include "sim/world/contact_monitor.h"
 #include "sim/world/sim_clock.h"
 #include "sim/world/world_description.h"
@@ -19,10 +19,11 @@
 class btDefaultCollisionConfiguration;
 class btCollisionDispatcher;
 class btBroadphaseInterface;
-class btMultiBodyConstraintSolver;
-class btMultiBodyDynamicsWorld;
+class btConstraintSolver;
+class btDiscreteDynamicsWorld;
 class btCollisionShape;
 class btCollisionObject;
+class btCollisionWorld;
 
 namespace romie::sim {
 
@@ -59,10 +60,14 @@ class PhysicsWorld final {
   BaseState base_state() const;
   const SimClock& clock() const { return clock_; }
   const ContactMonitor& contacts() const { return contacts_; }
-  robot::BulletRobot& robot() { return *robot_; }
-  const robot::BulletRobot& robot() const { return *robot_; }
+  robot::RobotModel& robot() { return *robot_; }
+  const robot::RobotModel& robot() const { return *robot_; }
   const robot::DriveModel& drive() const { return drive_; }
-  btMultiBodyDynamicsWorld& bullet() { return *dynamics_; }
+  btDiscreteDynamicsWorld& bullet() { return *dynamics_; }
+  // every obstacle, static, for the sensors' queries (the dynamics world holds only those near
+  // the robot: Bullet's per-step passes visit every object in it)
+  btCollisionWorld& sensing() { return *sensing_; }
+  const PhysicsSettings& settings() const { return settings_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   const WorldDescription& world() const { return world_; }
 
@@ -75,11 +80,23 @@ class PhysicsWorld final {
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
-  std::unique_ptr<btMultiBodyDynamicsWorld> dynamics_;
+  std::unique_ptr<btConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> statics_;  // ground first, then obstacles by id
-  std::unique_ptr<robot::BulletRobot> robot_;
+  std::unique_ptr<btCollisionDispatcher> sensing_dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> sensing_broadphase_;
+  std::unique_ptr<btCollisionWorld> sensing_;
+  std::vector<std::unique_ptr<btCollisionObject>> sensed_;   // obstacles by id, in the sensing world
+  // The dynamics world holds the obstacles within window_radius_m_ of window_centre_, re-centred
+  // when the robot has moved kWindowSlack_m: every obstacle within the clearance horizon of any
+  // robot part stays in it, so contacts and clearance are those of the whole field
+  static constexpr double kWindowSlack_m = 2.0, kWindowMargin_m = 0.5;
+  void update_window();
+  std::vector<char> in_window_;
+  Eigen::Vector2d window_centre_ = Eigen::Vector2d::Zero();
+  double window_radius_m_ = 0;
+  std::unique_ptr<robot::RobotModel> robot_;
   ContactMonitor contacts_;
 };
 

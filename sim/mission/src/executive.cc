@@ -110,6 +110,7 @@ Metrics metrics_of(const RunState& s, const EndReason& end, bool completed, doub
   m.distance_driven_m = s.counters.distance_m;
   m.planned_length_m = s.planned_length_m;
   m.solver = s.solver;
+  m.robot_model = robot::model_name(s.scenario.physics.robot_model);
   m.collisions = c.collisions();
   m.min_clearance_m = c.min_clearance_m();
   m.replans = s.counters.replans;

@@ -56,6 +56,7 @@ nlohmann::json Metrics::to_json() const {
       {"distance_driven_m", to_mm(distance_driven_m)},
       {"planned_length_m", to_mm(planned_length_m)},
       {"solver", solver},
+      {"robot_model", robot_model},
       {"collisions", collisions},
       {"min_clearance_m", to_mm(min_clearance_m)},
       {"replans", replans},

@@ -133,7 +133,7 @@ namespace {
 // the scenario a parsed (and perhaps overridden) file describes
 Scenario load_scenario_document(const yaml::Document& doc) {
   const std::string& path = doc.path;
-  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "obstacle_density", "planner", "mission", "sensing", "navigation", "expect", "snapshots"}, "");
+  yaml::reject_unknown_keys(doc, doc.root, {"name", "world", "robot", "sites", "seed", "world_seed", "obstacle_density", "planner", "mission", "physics", "sensing", "navigation", "expect", "snapshots"}, "");
   Scenario s;
   s.path = path;
   s.inputs.push_back({"scenario", path, path, sha256_of_file(path)});
@@ -218,6 +218,15 @@ Scenario load_scenario_document(const yaml::Document& doc) {
     m.stuck_progress_m = yaml::number(doc, mission, "mission.stuck_progress_m", m.stuck_progress_m, 0.01, 100);
     m.no_path_patience_s = yaml::number(doc, mission, "mission.no_path_patience_s", m.no_path_patience_s, 0.5, 1e4);
   }
+  const YAML::Node physics = yaml::child(doc, doc.root, "physics", false);
+  if (physics.IsDefined()) {
+    yaml::reject_unknown_keys(doc, physics, {"robot_model", "solver_iterations"}, "physics");
+    const std::string model = yaml::text(doc, physics, "physics.robot_model", robot::model_name(s.physics.robot_model));
+    const auto kind = robot::find_model(model);
+    if (!kind) yaml::fail(doc, physics["robot_model"], "physics.robot_model", "expected multibody or raycast, not '" + model + "'");
+    s.physics.robot_model = *kind;
+    s.physics.solver_iterations = static_cast<int>(yaml::integer(doc, physics, "physics.solver_iterations", s.physics.solver_iterations, 1, 1000));
+  }
   const YAML::Node sensing = yaml::child(doc, doc.root, "sensing", false);
   if (sensing.IsDefined()) {
     yaml::reject_unknown_keys(doc, sensing, {"physics_step_s", "map_resolution_m", "lidar_beams", "lidar_layers", "lidar_vertical_fov_deg", "lidar_rate_hz", "lidar_range_m"}, "sensing");
@@ -229,7 +238,7 @@ Scenario load_scenario_document(const yaml::Document& doc) {
     l.vertical_fov_deg = yaml::number(doc, sensing, "sensing.lidar_vertical_fov_deg", l.vertical_fov_deg, 0, 90);
     l.rate_hz = yaml::number(doc, sensing, "sensing.lidar_rate_hz", l.rate_hz, 0.1, 100);
     l.max_range_m = yaml::number(doc, sensing, "sensing.lidar_range_m", l.max_range_m, 1, 200);
-    if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
+    if (l.layers > 1 && !(l.vertical_fov_deg > 0)) yaml::fail(doc, sensing, "sensing.lidar_vertical_fov_deg", "several layers need a vertical field of view > 0");
   }
   // the robot cannot start inside an obstacle (generated ones keep clear of every site already)
   const Eigen::Vector2d start = s.sites_xy[m.start_site];

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 
 #include "sim/mission/wall_clock.h"
 
@@ -29,7 +29,7 @@ void Scheduler::sense() {
   const Eigen::Isometry3d pose = state_.physics->robot().base_link_pose() * state_.scenario.robot.lidar.mount;
   {
     Stopwatch w(&state_.wall.lidar);
-    state_.lidar.scan(state_.physics->bullet(), pose, kObstacleGroup, state_.rng, &state_.scan);
+    state_.lidar.scan(state_.physics->sensing(), pose, kObstacleGroup, state_.rng, &state_.scan);
   }
   ++state_.counters.lidar_scans;
   Stopwatch w(&state_.wall.mapping);

@@ -130,7 +130,8 @@ std::string metrics_rows(const json& m) {
       {"sites_skipped", "sites skipped"},   {"sites_not_reached", "sites not reached"}, {"distance_driven_m", "distance driven (m)"},
       {"planned_length_m", "planned length (m)"}, {"collisions", "collisions"},     {"min_clearance_m", "closest approach to an obstacle (m)"},
       {"replans", "re-plans"},              {"recoveries", "recoveries"},           {"driving_time_s", "driving time (s)"},
-      {"obstacles", "obstacles"},           {"solver", "route solver"},             {"wall_time_s", "wall time (s, not gated)"},
+      {"obstacles", "obstacles"},           {"solver", "route solver"},             {"robot_model", "robot physics"},
+      {"wall_time_s", "wall time (s, not gated)"},
       {"real_time_factor", "real-time factor (not gated)"}};
   std::string out;
   for (const auto& [key, name] : rows) {
@@ -302,7 +303,7 @@ std::string comparison_report_html(const std::vector<std::string>& dirs) {
   static const std::vector<std::pair<const char*, const char*>> cols = {
       {"completed", "completed"}, {"sim_time_s", "simulated time (s)"}, {"drill_stops", "drilled"}, {"sites_skipped", "skipped"},
       {"collisions", "collisions"}, {"distance_driven_m", "driven (m)"}, {"planned_length_m", "planned (m)"}, {"min_clearance_m", "closest (m)"},
-      {"replans", "re-plans"}, {"solver", "solver"}, {"seed", "seed"}, {"world_seed", "world seed"}};
+      {"replans", "re-plans"}, {"solver", "solver"}, {"robot_model", "robot physics"}, {"seed", "seed"}, {"world_seed", "world seed"}};
   std::ostringstream h;
   h << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>ROMIE runs compared</title>" << kStyle << "</head><body>";
   h << "<h1>" << runs.size() << " runs compared</h1><p>Cells that differ from the first run's are marked.</p><table><tr><th>run</th><th>verdict</th>";

@@ -10,7 +10,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
-#include "robot/bullet_robot.h"
+#include "robot/robot_model.h"
 
 namespace romie::sim {
 
@@ -28,6 +28,19 @@ bool robot_obstacle_pair(const btCollisionObject* a, const btCollisionObject* b,
     return true;
   }
   return false;
+}
+
+// the body a contact point is on when the robot's collider holds several bodies' shapes (each
+// child shape carries its body's index); `body` is left as it is otherwise
+void refine_part(const btPersistentManifold* m, const btManifoldPoint& p, int* body) {
+  const bool robot_first = m->getBody0()->getUserIndex() <= robot::kRobotUserIndexBase;
+  const btCollisionShape* shape = (robot_first ? m->getBody0() : m->getBody1())->getCollisionShape();
+  const int child = robot_first ? p.m_index0 : p.m_index1;
+  if (!shape->isCompound()) return;
+  const auto* compound = static_cast<const btCompoundShape*>(shape);
+  if (child < 0 || child >= compound->getNumChildShapes()) return;
+  const int part = compound->getChildShape(child)->getUserIndex();
+  if (part >= 0) *body = part;
 }
 
 class CollectObstacles final : public btBroadphaseAabbCallback {
@@ -78,9 +91,10 @@ void ContactMonitor::update(btCollisionWorld& world, const std::vector<btCollisi
     const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
     int obstacle = -1, body = -1;
     if (!robot_obstacle_pair(m->getBody0(), m->getBody1(), &obstacle, &body)) continue;
-    bool touch = false;
-    for (int k = 0; k < m->getNumContacts() && !touch; ++k) touch = m->getContactPoint(k).getDistance() < settings_.touch_distance_m;
-    if (!touch || std::find(touching_.begin(), touching_.end(), obstacle) != touching_.end()) continue;
+    int touch = -1;
+    for (int k = 0; k < m->getNumContacts() && touch < 0; ++k)
+      if (m->getContactPoint(k).getDistance() < settings_.touch_distance_m) touch = k;
+    if (touch < 0 || std::find(touching_.begin(), touching_.end(), obstacle) != touching_.end()) continue;
     touching_.push_back(obstacle);
     int& open = open_episode_[obstacle];
     if (open >= 0 && now_s - episodes_[open].end_s <= settings_.merge_gap_s) {
@@ -88,6 +102,7 @@ void ContactMonitor::update(btCollisionWorld& world, const std::vector<btCollisi
       continue;
     }
     open = static_cast<int>(episodes_.size());
+    refine_part(m, m->getContactPoint(touch), &body);
     episodes_.push_back({now_s, now_s, obstacle, obstacle_names_[obstacle], body_names_[body]});
     ++new_episodes_;
   }

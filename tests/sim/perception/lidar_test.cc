@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <gtest/gtest.h>
 
 #include "sim/world/physics_world.h"
@@ -53,7 +53,7 @@ class LidarWorld : public ::testing::Test {
 TEST_F(LidarWorld, ABeamHitsAKnownBoxAtTheRightRange) {
   Lidar lidar(params(360, 1, 0, 0.0));
   LidarScan scan;
-  lidar.scan(physics.bullet(), sensor_at(0, 0, 0.75), kObstacleGroup, rng, &scan);
+  lidar.scan(physics.sensing(), sensor_at(0, 0, 0.75), kObstacleGroup, rng, &scan);
   ASSERT_EQ(scan.returns.size(), 360u);
   // beam 180 points along +x (azimuths start at -180 degrees)
   const LidarReturn& ahead = scan.returns[180];
@@ -75,7 +75,7 @@ TEST_F(LidarWorld, BeamsAlongAFaceFromCloseByHitOnlyTheBoxItself) {
   // ray cast); every return must lie on the box
   Lidar lidar(params(3600, 1, 0, 0.0));
   LidarScan scan;
-  lidar.scan(physics.bullet(), sensor_at(5.9, 0.2, 0.75), kObstacleGroup, rng, &scan);
+  lidar.scan(physics.sensing(), sensor_at(5.9, 0.2, 0.75), kObstacleGroup, rng, &scan);
   int hits = 0;
   for (const LidarReturn& r : scan.returns) {
     if (!r.obstacle) continue;
@@ -89,7 +89,7 @@ TEST_F(LidarWorld, BeamsAlongAFaceFromCloseByHitOnlyTheBoxItself) {
 TEST_F(LidarWorld, TiltedRingsMeetTheGroundAndSeeLowObstacles) {
   Lidar lidar(params(360, 4, 15, 0.0));
   LidarScan scan;
-  lidar.scan(physics.bullet(), sensor_at(0, 0, 0.75), kObstacleGroup, rng, &scan);
+  lidar.scan(physics.sensing(), sensor_at(0, 0, 0.75), kObstacleGroup, rng, &scan);
   ASSERT_EQ(scan.returns.size(), 4u * 360u);
   // the -15 degree ring, looking back (beam 0): meets the ground 0.75 / sin 15 = 2.9 m out
   const LidarReturn& down = scan.returns[0];
@@ -107,9 +107,9 @@ TEST_F(LidarWorld, NoiseIsSeeded) {
   Lidar lidar(params(360, 1, 0, 0.02));
   LidarScan a, b, c;
   std::mt19937_64 r1(3), r2(3), r3(4);
-  lidar.scan(physics.bullet(), sensor_at(0, 0, 0.75), kObstacleGroup, r1, &a);
-  lidar.scan(physics.bullet(), sensor_at(0, 0, 0.75), kObstacleGroup, r2, &b);
-  lidar.scan(physics.bullet(), sensor_at(0, 0, 0.75), kObstacleGroup, r3, &c);
+  lidar.scan(physics.sensing(), sensor_at(0, 0, 0.75), kObstacleGroup, r1, &a);
+  lidar.scan(physics.sensing(), sensor_at(0, 0, 0.75), kObstacleGroup, r2, &b);
+  lidar.scan(physics.sensing(), sensor_at(0, 0, 0.75), kObstacleGroup, r3, &c);
   EXPECT_EQ(a.returns[180].range, b.returns[180].range);
   EXPECT_NE(a.returns[180].range, c.returns[180].range);
   EXPECT_NEAR(a.returns[180].range, 4.5, 0.1);
@@ -120,7 +120,7 @@ TEST_F(LidarWorld, TheRobotDoesNotSeeItself) {
   Lidar lidar(params(360, 4, 15, 0.0));
   LidarScan scan;
   const Eigen::Isometry3d pose = physics.robot().base_link_pose() * romie().lidar.mount;
-  lidar.scan(physics.bullet(), pose, kObstacleGroup, rng, &scan);
+  lidar.scan(physics.sensing(), pose, kObstacleGroup, rng, &scan);
   for (const LidarReturn& r : scan.returns) EXPECT_GT(r.range, 1.0);  // the chassis and mast are closer than that
 }
 

@@ -30,14 +30,23 @@ void drive(PhysicsWorld* w, robot::Twist command, double seconds) {
   for (long i = 0; i < steps; ++i) w->step();
 }
 
-class FlatGround : public ::testing::Test {
+// every drive and contact test runs on both robot models: the ray-cast wheels are held to the
+// multibody's behaviour (issue 36's fidelity oracle, the drive half)
+class FlatGround : public ::testing::TestWithParam<robot::RobotModelKind> {
  protected:
+  PhysicsSettings settings() const {
+    PhysicsSettings s;
+    s.robot_model = GetParam();
+    return s;
+  }
   WorldDescription world;
   std::vector<Obstacle> none;
 };
 
-TEST_F(FlatGround, RestsOnItsWheels) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+std::string model_label(const ::testing::TestParamInfo<robot::RobotModelKind>& info) { return robot::model_name(info.param); }
+
+TEST_P(FlatGround, RestsOnItsWheels) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   drive(&w, {0, 0}, 1.0);
   const BaseState s = w.base_state();
   EXPECT_NEAR(s.position.z(), 0.20, 0.005);  // base_link at axle height
@@ -48,8 +57,8 @@ TEST_F(FlatGround, RestsOnItsWheels) {
   EXPECT_EQ(w.clock().now_us(), 1000000);
 }
 
-TEST_F(FlatGround, DrivesStraightAtTheCommandedSpeed) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+TEST_P(FlatGround, DrivesStraightAtTheCommandedSpeed) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   // 0.5 m/s^2 ramp: 2 s and 1 m to reach 1 m/s, then 9 s more: 10 m in all
   drive(&w, {1.0, 0}, 11.0);
   const BaseState s = w.base_state();
@@ -59,9 +68,9 @@ TEST_F(FlatGround, DrivesStraightAtTheCommandedSpeed) {
   EXPECT_NEAR(s.yaw, 0.0, 0.01);
 }
 
-TEST_F(FlatGround, DrivesStraightAlongAnyHeading) {
+TEST_P(FlatGround, DrivesStraightAlongAnyHeading) {
   for (const double heading : {M_PI / 4, 2.0, -2.5}) {
-    PhysicsWorld w(world, none, romie(), {0, 0, heading}, {});
+    PhysicsWorld w(world, none, romie(), {0, 0, heading}, settings());
     drive(&w, {1.0, 0}, 11.0);
     const BaseState s = w.base_state();
     EXPECT_NEAR(s.position.head<2>().norm(), 10.0, 0.5) << heading;
@@ -69,10 +78,10 @@ TEST_F(FlatGround, DrivesStraightAlongAnyHeading) {
   }
 }
 
-TEST_F(FlatGround, TurnsInPlaceAtNearlyTheCommandedRateAtAnyHeading) {
+TEST_P(FlatGround, TurnsInPlaceAtNearlyTheCommandedRateAtAnyHeading) {
   std::vector<double> drift;
   for (const double heading : {0.0, M_PI / 4, M_PI / 2}) {
-    PhysicsWorld w(world, none, romie(), {0, 0, heading}, {});
+    PhysicsWorld w(world, none, romie(), {0, 0, heading}, settings());
     drive(&w, {0, 0.5}, 2.0);  // settle into the turn
     const double yaw0 = w.base_state().yaw;
     drive(&w, {0, 0.5}, 4.0);
@@ -86,8 +95,8 @@ TEST_F(FlatGround, TurnsInPlaceAtNearlyTheCommandedRateAtAnyHeading) {
   }
 }
 
-TEST_F(FlatGround, StopsWhenCommanded) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+TEST_P(FlatGround, StopsWhenCommanded) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0.3}, 5.0);
   drive(&w, {0, 0}, 3.0);  // 1 m/s at 0.5 m/s^2: stopped after 2 s
   const BaseState s = w.base_state();
@@ -98,8 +107,8 @@ TEST_F(FlatGround, StopsWhenCommanded) {
   EXPECT_LT((w.base_state().position - p).norm(), 0.01);
 }
 
-TEST_F(FlatGround, HonoursTheSpeedLimits) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+TEST_P(FlatGround, HonoursTheSpeedLimits) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   double fastest = 0, fastest_turn = 0;
   w.command({5.0, 0});
   for (int i = 0; i < 800; ++i) w.step(), fastest = std::max(fastest, w.base_state().v);
@@ -111,8 +120,8 @@ TEST_F(FlatGround, HonoursTheSpeedLimits) {
   EXPECT_LE(fastest_turn, romie().limits.max_yaw_rate * 1.1);
 }
 
-TEST_F(FlatGround, HoldAdvancesTheClockWithoutPhysics) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+TEST_P(FlatGround, HoldAdvancesTheClockWithoutPhysics) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0}, 3.0);
   const Eigen::Vector3d p = w.base_state().position;
   const auto steps = w.clock().steps();
@@ -123,8 +132,8 @@ TEST_F(FlatGround, HoldAdvancesTheClockWithoutPhysics) {
   EXPECT_EQ(w.drive().applied().v, 0.0);  // the ramp starts again from rest
 }
 
-TEST_F(FlatGround, AugerFeedsToItsStrokeWithoutLiftingTheRobot) {
-  PhysicsWorld w(world, none, romie(), {0, 0, 0}, {});
+TEST_P(FlatGround, AugerFeedsToItsStrokeWithoutLiftingTheRobot) {
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings());
   w.robot().set_auger_target(10.0);  // clamped to the stroke
   drive(&w, {0, 0}, 7.0);            // 0.55 m at 0.1 m/s
   EXPECT_NEAR(w.robot().auger_extension(), romie().auger.stroke_m, 0.005);
@@ -133,10 +142,13 @@ TEST_F(FlatGround, AugerFeedsToItsStrokeWithoutLiftingTheRobot) {
   EXPECT_NEAR(w.robot().auger_extension(), 0.0, 1e-9);
 }
 
-TEST(Contacts, DrivingIntoABoxIsOneCollisionEpisode) {
+using Contacts = FlatGround;
+using Determinism = FlatGround;
+
+TEST_P(Contacts, DrivingIntoABoxIsOneCollisionEpisode) {
   WorldDescription world;
   const std::vector<Obstacle> obstacles{box({1, 4, 1}, {5, 0}, "crate")};
-  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, {});
+  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0}, 12.0);  // reaches it after ~4.5 s and keeps pushing
   ASSERT_EQ(w.contacts().collisions(), 1);
   const CollisionEpisode& e = w.contacts().episodes()[0];
@@ -147,21 +159,21 @@ TEST(Contacts, DrivingIntoABoxIsOneCollisionEpisode) {
   EXPECT_LT(w.base_state().position.x(), 5.0 - 0.5 - 0.55);  // held back by the box
 }
 
-TEST(Contacts, PassingAtOneMetreIsNoCollision) {
+TEST_P(Contacts, PassingAtOneMetreIsNoCollision) {
   WorldDescription world;
   // the robot's widest part is its wheels, 0.58 m either side of the centre line
   const std::vector<Obstacle> obstacles{box({1, 1, 1}, {6, 0.58 + 1.0 + 0.5}, "crate")};
-  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, {});
+  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0}, 14.0);
   EXPECT_GT(w.base_state().position.x(), 10);
   EXPECT_EQ(w.contacts().collisions(), 0);
   EXPECT_NEAR(w.contacts().min_clearance_m(), 1.0, 0.03);
 }
 
-TEST(Contacts, TouchingTheSameObstacleAgainSoonContinuesTheEpisode) {
+TEST_P(Contacts, TouchingTheSameObstacleAgainSoonContinuesTheEpisode) {
   WorldDescription world;
   const std::vector<Obstacle> obstacles{box({1, 4, 1}, {3, 0}, "crate"), box({1, 4, 1}, {-4, 0}, "bin")};
-  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, {});
+  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0}, 6.0);   // into the crate
   drive(&w, {-1.0, 0}, 0.2);  // bounce back a little and in again: same episode
   drive(&w, {1.0, 0}, 1.0);
@@ -173,7 +185,7 @@ TEST(Contacts, TouchingTheSameObstacleAgainSoonContinuesTheEpisode) {
   EXPECT_EQ(w.contacts().episodes()[1].robot_part, "auger");  // it sticks out behind
 }
 
-TEST(Determinism, SameWorldAndCommandsGiveBitIdenticalPoses) {
+TEST_P(Determinism, SameWorldAndCommandsGiveBitIdenticalPoses) {
   WorldDescription world;
   world.fields.push_back(ObstacleField{});
   ObstacleField& f = world.fields.back();
@@ -184,7 +196,7 @@ TEST(Determinism, SameWorldAndCommandsGiveBitIdenticalPoses) {
   f.keep_out_m = 1.5;
   const std::vector<Obstacle> obstacles = place_obstacles(world, {{0, 0}});
   auto run = [&] {
-    PhysicsWorld w(world, obstacles, romie(), {0, 0, 0.3}, {});
+    PhysicsWorld w(world, obstacles, romie(), {0, 0, 0.3}, settings());
     for (int i = 0; i < 3000; ++i) {
       w.command({1.0, 0.5 * std::sin(i * 0.003)});
       w.step();
@@ -225,11 +237,19 @@ auger: {joint: probe_feed}
   EXPECT_NEAR(scout.geometry.track_width, 0.6, 1e-12);
   EXPECT_NEAR(scout.lidar.mount.translation().z(), 0.3, 1e-12);
   WorldDescription world;
-  PhysicsWorld w(world, {}, scout, {0, 0, 0}, {});
-  drive(&w, {0.8, 0}, 5.0);
-  EXPECT_NEAR(w.base_state().v, 0.8, 0.04);
-  EXPECT_NEAR(w.base_state().position.x(), 0.8 * 5.0 - 0.32, 0.2);  // less the 0.8 s ramp's 0.32 m
+  for (const robot::RobotModelKind model : {robot::RobotModelKind::Multibody, robot::RobotModelKind::Raycast}) {
+    PhysicsSettings settings;
+    settings.robot_model = model;
+    PhysicsWorld w(world, {}, scout, {0, 0, 0}, settings);
+    drive(&w, {0.8, 0}, 5.0);
+    EXPECT_NEAR(w.base_state().v, 0.8, 0.04) << robot::model_name(model);
+    EXPECT_NEAR(w.base_state().position.x(), 0.8 * 5.0 - 0.32, 0.2) << robot::model_name(model);  // less the 0.8 s ramp's 0.32 m
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, FlatGround, ::testing::Values(robot::RobotModelKind::Multibody, robot::RobotModelKind::Raycast), model_label);
+INSTANTIATE_TEST_SUITE_P(Models, Contacts, ::testing::Values(robot::RobotModelKind::Multibody, robot::RobotModelKind::Raycast), model_label);
+INSTANTIATE_TEST_SUITE_P(Models, Determinism, ::testing::Values(robot::RobotModelKind::Multibody, robot::RobotModelKind::Raycast), model_label);
 
 }  // namespace
 }  // namespace romie::sim
