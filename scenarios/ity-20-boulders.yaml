@@ -12,6 +12,11 @@ mission:
 # 12226 m planned, 0.36 m closest; bounds with a stated margin
 # re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 20
 # of 20 drilled, 0 skipped, 0 collisions, 12866.6 s, 12224.0 m driven, 3.03 m closest
+# re-measured 2026-12-23 on the ray-cast wheel model (below): 20 of 20 drilled, 0 skipped,
+# 0 collisions, 12869.8 s, 12224.3 m driven, 0.40 m closest. Against the multibody
+# (romie fidelity): the same drill stops, skips and collisions, time +0.02 %, distance +0.00 %, at
+# 1460x real time instead of 264x (issue 36)
+physics: {robot_model: raycast}
 expect:
   drill_stops: {eq: 20}
   collisions: {max: 0}

@@ -14,6 +14,11 @@ mission:
 # collision, 3357 m driven; bounds with a stated margin
 # re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 6 of
 # 20 drilled, 0 skipped, 0 collisions, ended at 3600.0 s (time_cap), 3357.3 m driven, 5.00 m closest
+# re-measured 2026-12-23 on the ray-cast wheel model (below): 6 of 20 drilled, 0 skipped,
+# 0 collisions, 3600.0 s, 3357.8 m driven, 5.00 m closest. Against the multibody
+# (romie fidelity): the same drill stops, skips and collisions, time +0.00 %, distance +0.01 %, at
+# 1517x real time instead of 267x (issue 36)
+physics: {robot_model: raycast}
 expect:
   completed: {eq: false}
   end_reason: {eq: time_cap}

@@ -14,6 +14,11 @@ mission:
 # 19 drilled in 12770 s, no collision, 12238 m driven, 0.36 m closest; bounds with a stated margin
 # re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 19
 # of 20 drilled, 1 skipped, 0 collisions, 12788.7 s, 12235.9 m driven, 0.24 m closest
+# re-measured 2026-12-23 on the ray-cast wheel model (below): 19 of 20 drilled, 1 skipped,
+# 0 collisions, 12792.0 s, 12236.6 m driven, 0.23 m closest. Against the multibody
+# (romie fidelity): the same drill stops, skips and collisions, time +0.03 %, distance +0.01 %, at
+# 1272x real time instead of 253x (issue 36)
+physics: {robot_model: raycast}
 expect:
   drill_stops: {eq: 19}
   sites_skipped: {eq: 1}

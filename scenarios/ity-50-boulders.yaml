@@ -12,6 +12,11 @@ mission:
 # 18056 m planned, 0.33 m closest; bounds with a stated margin
 # re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 50
 # of 50 drilled, 0 skipped, 0 collisions, 21758.2 s, 18047.8 m driven, 0.33 m closest
+# re-measured 2026-12-23 on the ray-cast wheel model (below): 50 of 50 drilled, 0 skipped,
+# 0 collisions, 21759.1 s, 18047.8 m driven, 0.36 m closest. Against the multibody
+# (romie fidelity): the same drill stops, skips and collisions, time +0.00 %, distance +0.00 %, at
+# 1617x real time instead of 298x (issue 36)
+physics: {robot_model: raycast}
 expect:
   drill_stops: {eq: 50}
   collisions: {max: 0}

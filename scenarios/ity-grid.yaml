@@ -21,6 +21,11 @@ mission:
 # 1190 m planned; bounds with a stated margin
 # re-measured 2026-12-23 with the lidar's GJK ray cast (no phantom returns past a face's edge): 20
 # of 20 drilled, 0 skipped, 0 collisions, 2470.9 s, 1185.1 m driven, 3.98 m closest
+# re-measured 2026-12-23 on the ray-cast wheel model (below): 20 of 20 drilled, 0 skipped,
+# 0 collisions, 2470.1 s, 1184.9 m driven, 3.84 m closest. Against the multibody
+# (romie fidelity): the same drill stops, skips and collisions, time -0.03 %, distance -0.02 %, at
+# 2646x real time instead of 497x (issue 36)
+physics: {robot_model: raycast}
 expect:
   sites_total: {eq: 20}
   drill_stops: {eq: 20}

@@ -40,6 +40,7 @@ add_executable(romie_tests
   tools/check_cli_test.cc
   tools/cli_test.cc
   tools/sweep_cli_test.cc
+  tools/fidelity_test.cc
 )
 if(ROMIE_RENDER)  # the frames' tests need a GL backend
   target_sources(romie_tests PRIVATE sim/render/top_down_test.cc tools/render_cli_test.cc)
@@ -71,6 +72,22 @@ foreach(name blocked-site wall-detour corridor enclosed-site one-ring-lidar boul
             --out ${CMAKE_BINARY_DIR}/scenario-checks/${name} --junit ${CMAKE_BINARY_DIR}/scenario-checks/${name}.xml)
   set_tests_properties(scenario.${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
+
+# issue 36's fidelity oracle, `romie fidelity` as a user runs it: the ray-cast wheel model judged
+# against the multibody (same drill stops, skips and collisions; time and distance within 2 %) on
+# the quick scenarios where they agree (label fidelity), and on the Ity missions that declare the
+# ray-cast model (label fidelity-long: 6 min of multibody; tools/run-tests.sh leaves it out, run it
+# with ctest -L fidelity-long). enclosed-site, wall-detour and one-ring-lidar differ: scenarios/README.md
+add_test(NAME fidelity.AgreesOnTheQuickScenarios
+  COMMAND romie fidelity ${PROJECT_SOURCE_DIR}/scenarios/blocked-site.yaml ${PROJECT_SOURCE_DIR}/scenarios/corridor.yaml
+          ${PROJECT_SOURCE_DIR}/scenarios/boulder-field.yaml ${PROJECT_SOURCE_DIR}/scenarios/ity-grid.yaml
+          ${PROJECT_SOURCE_DIR}/scenarios/ity-20-capped.yaml --jobs 1 --out ${CMAKE_BINARY_DIR}/fidelity-checks/quick)
+set_tests_properties(fidelity.AgreesOnTheQuickScenarios PROPERTIES LABELS fidelity TIMEOUT 600)
+add_test(NAME fidelity.AgreesOnTheItyMissions
+  COMMAND romie fidelity ${PROJECT_SOURCE_DIR}/scenarios/ity-20-boulders.yaml ${PROJECT_SOURCE_DIR}/scenarios/ity-20-open.yaml
+          ${PROJECT_SOURCE_DIR}/scenarios/ity-20-replan.yaml ${PROJECT_SOURCE_DIR}/scenarios/ity-50-boulders.yaml
+          ${PROJECT_SOURCE_DIR}/scenarios/ity-100-boulders.yaml --jobs 2 --out ${CMAKE_BINARY_DIR}/fidelity-checks/ity)
+set_tests_properties(fidelity.AgreesOnTheItyMissions PROPERTIES LABELS fidelity-long TIMEOUT 1800)
 
 # a sweep as a Slurm job array on a local single-node Slurm, merged, against the one-process
 # sweep (label `slurm`; skipped, saying why, where Slurm cannot start)

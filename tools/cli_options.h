@@ -61,6 +61,7 @@ Command add_bench_physics_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_fidelity_command(CLI::App& app);
 Command add_bench_render_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_report_command(CLI::App& app);

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {add_plan_command(app),  add_bench_plan_command(app), add_solvers_command(app),
                                          add_world_command(app), add_run_command(app),        add_bench_physics_command(app),
-                                         add_check_command(app), add_merge_command(app), add_sweep_command(app), add_bench_render_command(app),
+                                         add_check_command(app), add_merge_command(app), add_sweep_command(app), add_fidelity_command(app), add_bench_render_command(app),
                                          add_render_command(app), add_report_command(app)};
   try {
     app.parse(argc, argv);
