@@ -34,3 +34,10 @@ lidar:
 
 auger:
   joint: auger_joint     # prismatic; its limits give the stroke, its velocity limit the feed speed
+
+# the ray-cast wheel model (physics.robot_model: raycast; robot/raycast_robot.h): what the URDF
+# cannot say about a tyre on soil. 60 kN/m per wheel: 6 mm of static sag under 156 kg.
+raycast_wheels:
+  suspension_stiffness_npm: 60000
+  suspension_damping_ratio: 1.0   # of each wheel's static load on its spring: critically damped
+  contact_iterations: 20          # sequential-impulse passes over the 12 wheel-ground rows per step

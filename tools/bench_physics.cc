@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "robot/robot_description.h"
+#include "sim/perception/lidar.h"
 #include "sim/world/physics_world.h"
 #include "sim/world/world_description.h"
 
@@ -24,6 +25,13 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
   sim::PhysicsWorld physics(world, obstacles, robot, start, settings);
   const auto t1 = std::chrono::steady_clock::now();
   const long steps = std::lround(c.sim_seconds / physics.clock().step_s());
+  // the lidar scans at its rate, timed apart: its queries are the other per-obstacle cost
+  sim::Lidar lidar(robot.lidar);
+  std::mt19937_64 rng(1);
+  sim::LidarScan scan;
+  const long scan_every = std::max(1L, std::lround(1.0 / (robot.lidar.rate_hz * physics.clock().step_s())));
+  long scans = 0;
+  double lidar_s = 0;
   double distance = 0;
   Eigen::Vector3d last = physics.base_state().position;
   for (long i = 0; i < steps; ++i) {
@@ -35,13 +43,19 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
     else
       physics.command({0, 0.6});
     physics.step();
+    if (i % scan_every == 0) {
+      const auto s0 = std::chrono::steady_clock::now();
+      lidar.scan(physics.sensing(), physics.robot().base_link_pose() * robot.lidar.mount, sim::kObstacleGroup, rng, &scan);
+      lidar_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      ++scans;
+    }
     const Eigen::Vector3d p = physics.base_state().position;
     distance += (p - last).head<2>().norm();
     last = p;
   }
   const auto t2 = std::chrono::steady_clock::now();
   const double build_s = std::chrono::duration<double>(t1 - t0).count();
-  const double wall_s = std::chrono::duration<double>(t2 - t1).count();
+  const double wall_s = std::chrono::duration<double>(t2 - t1).count() - lidar_s;  // physics (and the loop) alone
   return {{"world", world.name},
           {"obstacles", obstacles.size()},
           {"step_s", physics.clock().step_s()},
@@ -54,6 +68,9 @@ nlohmann::json run_physics_bench(const PhysicsBenchConfig& c) {
           {"steps_per_s", steps / wall_s},
           {"real_time_factor", physics.clock().now_s() / wall_s},
           {"distance_m", distance},
+          {"lidar_scans", scans},
+          {"lidar_scan_us", scans ? 1e6 * lidar_s / scans : 0.0},
+          {"lidar_rays_per_scan", robot.lidar.beams * robot.lidar.layers},
           {"collisions", physics.contacts().collisions()},
           {"min_clearance_m", physics.contacts().min_clearance_m()}};
 }

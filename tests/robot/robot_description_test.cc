@@ -46,6 +46,13 @@ TEST(RobotDescription, ReadsRomieFromItsUrdfAndParameters) {
   EXPECT_NEAR(r.footprint.circumscribed_radius, std::hypot(0.60, 0.58), 1e-6);  // the wheels' outer corners
 }
 
+TEST(RobotDescription, ReadsTheRayCastWheelsParameters) {
+  const RobotDescription r = load_robot(ROMIE_SOURCE_DIR "/robot/romie.yaml");
+  EXPECT_EQ(r.raycast_wheels.suspension_stiffness_npm, 60000);
+  EXPECT_EQ(r.raycast_wheels.suspension_damping_ratio, 1.0);
+  EXPECT_EQ(r.raycast_wheels.contact_iterations, 20);
+}
+
 TEST(RobotDescription, MergedInertiaUsesTheParallelAxisTheorem) {
   const RobotDescription r = load_robot(kRomieDir + "/romie.yaml");
   const Body& base = r.bodies[0];
@@ -180,6 +187,13 @@ TEST_F(BrokenRobot, NanParameterIsAnError) {
   params = replace(params, "max_yaw_rate_radps: 0.8", "max_yaw_rate_radps: .nan");
   const InputError e = load_error();
   EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
+}
+
+TEST_F(BrokenRobot, ASuspensionWithoutStiffnessIsAnError) {
+  params = replace(params, "suspension_stiffness_npm: 60000", "suspension_stiffness_npm: 0");
+  const InputError e = load_error();
+  EXPECT_EQ(e.line(), line_of(params, "suspension_stiffness_npm: 0"));
+  EXPECT_NE(std::string(e.what()).find("raycast_wheels.suspension_stiffness_npm"), std::string::npos) << e.what();
 }
 
 TEST(RobotDescriptionFiles, MissingFilesAreNamed) {

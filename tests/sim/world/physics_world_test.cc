@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/raycast_robot.h"
 #include "temp_files.h"
 
 namespace romie::sim {
@@ -183,6 +184,41 @@ TEST_P(Contacts, TouchingTheSameObstacleAgainSoonContinuesTheEpisode) {
   ASSERT_EQ(w.contacts().collisions(), 2);
   EXPECT_EQ(w.contacts().episodes()[1].obstacle_name, "bin");
   EXPECT_EQ(w.contacts().episodes()[1].robot_part, "auger");  // it sticks out behind
+}
+
+// a wheel that meets a low boulder drives up it on either model (the multibody's wheel spins; the
+// ray-cast chassis' wheel shape drives on it through a surface velocity): measured pitch 0.53 and
+// 0.49 rad, base_link 0.42 and 0.39 m up; and the chassis never sinks through the ground
+TEST_P(Contacts, AWheelDrivesUpALowBoulderOnEitherModel) {
+  Obstacle rock;
+  rock.name = "rock";
+  rock.shape = ShapeKind::Sphere;
+  rock.size = {0.3, 0, 0};
+  rock.centre = {3, 0.5, 0.3 - 0.6 * 0.3};  // sunk by 30 % of its diameter, under the left wheels' track
+  PhysicsWorld w(world, {rock}, romie(), {0, 0, 0}, settings());
+  drive(&w, {1.0, 0}, 10.0);
+  const BaseState s = w.base_state();
+  EXPECT_EQ(w.contacts().collisions(), 1);
+  EXPECT_GT(std::abs(s.pitch), 0.3);
+  EXPECT_LT(std::abs(s.pitch), 0.7);
+  EXPECT_GT(s.position.z(), 0.3);
+  EXPECT_LT(s.position.z(), 0.5);
+}
+
+TEST(RaycastWheels, CarryTheRobotsWeightTheHeavierRearMore) {
+  WorldDescription world;
+  PhysicsSettings settings;
+  settings.robot_model = robot::RobotModelKind::Raycast;
+  PhysicsWorld w(world, {}, romie(), {0, 0, 0}, settings);
+  drive(&w, {0, 0}, 2.0);
+  const std::vector<double> loads = dynamic_cast<const robot::RaycastRobot&>(w.robot()).wheel_loads();
+  ASSERT_EQ(loads.size(), 4u);  // front left, rear left, front right, rear right
+  double total = 0;
+  for (double n : loads) total += n;
+  EXPECT_NEAR(total, romie().total_mass() * 9.81, 0.005 * total);
+  EXPECT_GT(loads[1], 1.05 * loads[0]);  // the auger and analyser sit behind the rear axle
+  EXPECT_GT(loads[3], 1.05 * loads[2]);
+  EXPECT_NEAR(w.base_state().position.z(), 0.20, 0.002);  // preloaded springs: at the multibody's height
 }
 
 TEST_P(Determinism, SameWorldAndCommandsGiveBitIdenticalPoses) {
