@@ -195,7 +195,8 @@ TEST_P(Contacts, AWheelDrivesUpALowBoulderOnEitherModel) {
   rock.shape = ShapeKind::Sphere;
   rock.size = {0.3, 0, 0};
   rock.centre = {3, 0.5, 0.3 - 0.6 * 0.3};  // sunk by 30 % of its diameter, under the left wheels' track
-  PhysicsWorld w(world, {rock}, romie(), {0, 0, 0}, settings());
+  const std::vector<Obstacle> obstacles{rock};  // a PhysicsWorld keeps a reference: it must outlive it
+  PhysicsWorld w(world, obstacles, romie(), {0, 0, 0}, settings());
   drive(&w, {1.0, 0}, 10.0);
   const BaseState s = w.base_state();
   EXPECT_EQ(w.contacts().collisions(), 1);
@@ -209,7 +210,8 @@ TEST(RaycastWheels, CarryTheRobotsWeightTheHeavierRearMore) {
   WorldDescription world;
   PhysicsSettings settings;
   settings.robot_model = robot::RobotModelKind::Raycast;
-  PhysicsWorld w(world, {}, romie(), {0, 0, 0}, settings);
+  const std::vector<Obstacle> none;
+  PhysicsWorld w(world, none, romie(), {0, 0, 0}, settings);
   drive(&w, {0, 0}, 2.0);
   const std::vector<double> loads = dynamic_cast<const robot::RaycastRobot&>(w.robot()).wheel_loads();
   ASSERT_EQ(loads.size(), 4u);  // front left, rear left, front right, rear right
@@ -276,7 +278,8 @@ auger: {joint: probe_feed}
   for (const robot::RobotModelKind model : {robot::RobotModelKind::Multibody, robot::RobotModelKind::Raycast}) {
     PhysicsSettings settings;
     settings.robot_model = model;
-    PhysicsWorld w(world, {}, scout, {0, 0, 0}, settings);
+    const std::vector<Obstacle> none;
+    PhysicsWorld w(world, none, scout, {0, 0, 0}, settings);
     drive(&w, {0.8, 0}, 5.0);
     EXPECT_NEAR(w.base_state().v, 0.8, 0.04) << robot::model_name(model);
     EXPECT_NEAR(w.base_state().position.x(), 0.8 * 5.0 - 0.32, 0.2) << robot::model_name(model);  // less the 0.8 s ramp's 0.32 m
