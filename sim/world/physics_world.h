@@ -45,6 +45,9 @@ class PhysicsWorld final {
   // robot placed with base_link above (start.x, start.y) at heading start.z (rad), wheels on the ground
   PhysicsWorld(const WorldDescription& world, const std::vector<Obstacle>& obstacles, const robot::RobotDescription& robot,
                const Eigen::Vector3d& start, const PhysicsSettings& settings);
+  // it keeps a reference to the obstacles: a temporary list would dangle
+  PhysicsWorld(const WorldDescription&, std::vector<Obstacle>&&, const robot::RobotDescription&, const Eigen::Vector3d&,
+               const PhysicsSettings&) = delete;
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
