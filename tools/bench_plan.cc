@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "planner/plan.h"
 #include "planner/sites.h"
 #include "planner/src/solve_context.h"
@@ -34,12 +35,6 @@ double stddev_of(const std::vector<double>& v) {
 // times to a tenth of a millisecond: the Q-learners' runs on 20-100 sites take 3-120 ms, and
 // whole milliseconds hid changes of a quarter there
 constexpr int kTimeDigits = 4;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
 
 }  // namespace
 

@@ -5,7 +5,6 @@
 // run crashed.
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +12,7 @@
 
 #include "common/atomic_file.h"
 #include "common/input_error.h"
+#include "common/text_file.h"
 #include "common/version.h"
 #include "tools/cli_options.h"
 #include "tools/model_fidelity.h"
@@ -32,14 +32,12 @@ struct FidelityArgs {
   double tolerance_pct = 2.0;
 };
 
+// the whole record: the per-site outcomes the oracle compares are not in a ScenarioResult
 nlohmann::json read_metrics(const std::string& dir) {
-  std::ifstream in(dir + "/metrics.json");
-  if (!in) throw InputError(dir + "/metrics.json", 0, "cannot open: the run wrote no record");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(dir + "/metrics.json", 0, std::string("not JSON: ") + e.what());
-  }
+  const std::string path = dir + "/metrics.json";
+  const nlohmann::json m = nlohmann::json::parse(read_text_file(path), nullptr, false);
+  if (!m.is_object()) throw InputError(path, 0, "not the metrics.json of a run");
+  return m;
 }
 
 int run_fidelity(const FidelityArgs& a) {

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include "common/number_text.h"
+
 namespace romie::tools {
 
 namespace {
@@ -13,12 +15,6 @@ using nlohmann::json;
 double change_pct(double reference, double candidate) {
   if (reference == 0) return candidate == 0 ? 0.0 : INFINITY;
   return 100.0 * (candidate - reference) / reference;
-}
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 // site -> "drilled" or "skipped: <reason>" or "not_reached", from metrics.json's sites

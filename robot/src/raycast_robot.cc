@@ -83,15 +83,24 @@ RaycastRobot::RaycastRobot(const RobotDescription& description, btDiscreteDynami
   const Eigen::Isometry3d root_to_com = com_in_root_.inverse();
   up_in_com_ = root_to_com.linear() * description.base_in_body.linear() * Eigen::Vector3d::UnitZ();
 
+  // the wheels: axle centres and spin axes in the chassis frame
+  std::vector<int> wheel_of_body(bodies.size(), -1);
+  std::vector<Eigen::Vector2d> xy;  // each axle's centre from the centre of mass, level at rest
+  for (const auto* side : {&description.left_wheels, &description.right_wheels})
+    for (const RobotDescription::Wheel& w : *side) {
+      Wheel wheel;
+      wheel.centre = root_to_com * link[w.body].translation();
+      wheel.axis = w.sign * (root_to_com.linear() * link[w.body].linear() * bodies[w.body].axis).normalized();
+      wheel.left = side == &description.left_wheels;
+      wheel_of_body[w.body] = static_cast<int>(wheels_.size());
+      wheels_.push_back(wheel);
+      const Eigen::Vector3d from_com = com_in_root_.linear() * wheel.centre;  // root-frame axes
+      xy.emplace_back(from_com.x(), from_com.y());
+    }
+
   compound_ = std::make_unique<btCompoundShape>(true);
   const int auger = description.auger.body;
   if (auger >= 0) auger_axis_in_com_ = root_to_com.linear() * link[auger].linear() * bodies[auger].axis;
-  std::vector<int> wheel_of_body(bodies.size(), -1);
-  {
-    int k = 0;
-    for (const auto* side : {&description.left_wheels, &description.right_wheels})
-      for (const RobotDescription::Wheel& w : *side) wheel_of_body[w.body] = k++;
-  }
   for (std::size_t i = 0; i < bodies.size(); ++i)
     for (const CollisionPrimitive& p : bodies[i].shapes) {
       wheel_of_child_.push_back(wheel_of_body[i]);
@@ -106,19 +115,8 @@ RaycastRobot::RaycastRobot(const RobotDescription& description, btDiscreteDynami
       compound_->addChildShape(to_bt(pose), shapes_.back().get());
     }
 
-  // the wheels: axle centres and spin axes in the chassis frame, and their springs' preloads
+  // the springs' preloads: each wheel's static share of the weight
   const RaycastWheelParams& rw = description.raycast_wheels;
-  std::vector<Eigen::Vector2d> xy;
-  for (const auto* side : {&description.left_wheels, &description.right_wheels})
-    for (const RobotDescription::Wheel& w : *side) {
-      Wheel wheel;
-      wheel.centre = root_to_com * link[w.body].translation();
-      wheel.axis = w.sign * (root_to_com.linear() * link[w.body].linear() * bodies[w.body].axis).normalized();
-      wheel.left = side == &description.left_wheels;
-      wheels_.push_back(wheel);
-      const Eigen::Vector3d from_com = com_in_root_.linear() * wheel.centre;  // root-frame axes, level at rest
-      xy.emplace_back(from_com.x(), from_com.y());
-    }
   const double g = -world->getGravity().z();
   const Eigen::VectorXd loads = static_loads(xy, mass * g);
   for (std::size_t k = 0; k < wheels_.size(); ++k) {

@@ -11,6 +11,7 @@
 
 #include "common/base64.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/text_file.h"
 #include "sim/mission/expectations.h"
 #include "sim/report/scene_file.h"
@@ -62,12 +63,6 @@ std::string clock(double t) {
   const long s = std::lround(t);
   char out[32];
   std::snprintf(out, sizeof out, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-  return out;
-}
-
-std::string fixed(double v, int digits) {
-  char out[48];
-  std::snprintf(out, sizeof out, "%.*f", digits, v);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "common/base64.h"
 #include "common/csv_cell.h"
+#include "common/number_text.h"
 #include "common/input_error.h"
 #include "sim/render/png_file.h"
 #include "sim/render/top_down.h"
@@ -42,10 +43,7 @@ const std::vector<Figure>& figures() {
 }
 
 std::string number(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "";
-  char s[48];
-  std::snprintf(s, sizeof s, "%.*f", digits, v);
-  return s;
+  return std::isfinite(v) ? fixed(v, digits) : "";
 }
 
 bool ran(const ScenarioResult& r) { return !r.is_error(); }
